@@ -3,6 +3,7 @@
 // from the QR of sin(i·j + 1)) and times Octave's step on it over t = linspace(0, 20, 50001).
 #include <benchmark/benchmark.h>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <ctl/time/time_response.hpp>
 
@@ -19,7 +20,7 @@ ctl::StateSpace damped_model(int n) {
   Eigen::MatrixXd m(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) m(i, j) = std::sin((i + 1.0) * (j + 1.0) + 1.0);
-  const Eigen::MatrixXd q = Eigen::HouseholderQR<Eigen::MatrixXd>(m).householderQ();
+  const Eigen::MatrixXd q = ctl::HouseholderQr(m).q();
   Eigen::MatrixXd b = Eigen::MatrixXd::Ones(n, 1), c(1, n);
   for (int j = 0; j < n; ++j) c(0, j) = std::cos(j + 1.0);
   return ctl::StateSpace(q * blocks * q.transpose(), q * b, c * q.transpose(), Eigen::MatrixXd::Zero(1, 1));

@@ -2,6 +2,7 @@
 // matrix operators go through Eigen (LU for square systems, QR least squares otherwise).
 #include <lang/ops.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/core/error.hpp>
@@ -220,14 +221,17 @@ Value matrix_multiply(const Value& a, const Value& b) {
 template <class M>
 M solve(const M& a, const M& b, bool& singular) {
   if (a.rows() == a.cols()) {
-    Eigen::PartialPivLU<M> lu(a);
+    const ctl::LuFactorization<typename M::Scalar> lu(a);
     // Reciprocal condition estimate; zero pivots mean singular.
-    double rcond = lu.rcond();
-    singular = !(rcond > std::numeric_limits<double>::epsilon());
+    singular = !(lu.rcond() > std::numeric_limits<double>::epsilon());
     return lu.solve(b);
   }
-  Eigen::ColPivHouseholderQR<M> qr(a);
-  return qr.solve(b);
+  return ctl::least_squares_solve(a, b);
+}
+
+// V diag(λ) V⁻¹, the matrix function of a diagonalizable matrix from its eigenvectors V.
+Eigen::MatrixXcd similarity(const Eigen::MatrixXcd& v, const Eigen::VectorXcd& lambda) {
+  return Eigen::MatrixXcd(v * lambda.asDiagonal()) * ctl::LuFactorization<cd>(v).inverse();
 }
 
 Value left_divide(const Value& a, const Value& b, Op shown_as) {
@@ -335,22 +339,20 @@ Value numeric_binary_operation(Op op, const Value& a, const Value& b) {
         return result;
       }
       if (b.is_scalar() && a.rows() == a.cols()) {
-        Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(a.to_eigen_complex());
-        Eigen::VectorXcd lambda = eig.eigenvalues();
+        const ctl::ComplexEigenDecomposition eig = ctl::complex_eigen_decomposition(a.to_eigen_complex(), true);
+        Eigen::VectorXcd lambda = eig.values;
         cd p = b.complex_scalar();
         for (Eigen::Index k = 0; k < lambda.size(); ++k) lambda(k) = complex_pow(lambda(k), p);
-        Eigen::MatrixXcd v = eig.eigenvectors();
-        Value r = Value::matrix(Eigen::MatrixXcd(v * lambda.asDiagonal() * v.inverse()));
+        Value r = Value::matrix(similarity(eig.vectors, lambda));
         r.narrow();
         return r;
       }
       if (a.is_scalar() && b.rows() == b.cols()) {
-        Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(b.to_eigen_complex());
-        Eigen::VectorXcd lambda = eig.eigenvalues();
+        const ctl::ComplexEigenDecomposition eig = ctl::complex_eigen_decomposition(b.to_eigen_complex(), true);
+        Eigen::VectorXcd lambda = eig.values;
         cd base = a.complex_scalar();
         for (Eigen::Index k = 0; k < lambda.size(); ++k) lambda(k) = std::pow(base, lambda(k));
-        Eigen::MatrixXcd v = eig.eigenvectors();
-        Value r = Value::matrix(Eigen::MatrixXcd(v * lambda.asDiagonal() * v.inverse()));
+        Value r = Value::matrix(similarity(eig.vectors, lambda));
         r.narrow();
         return r;
       }

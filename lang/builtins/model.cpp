@@ -2,6 +2,7 @@
 // and the polynomial functions (roots poly conv deconv polyval residue). Each is a thin call into
 // libctl (include/ctl/model/, include/ctl/analysis/, include/ctl/core/polynomial.hpp).
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/analysis/controllability.hpp>
 #include <ctl/analysis/damp.hpp>
 #include <ctl/analysis/dcgain.hpp>
@@ -356,7 +357,7 @@ Example: [wn, zeta] = damp(tf(1, [1 0.4 1])))",
             d = std::visit([](const auto& s) { return ctl::damp(s); }, m);
           } else {
             Eigen::MatrixXcd a = to_complex_matrix(args[0], "damp", "the poles or matrix");
-            Eigen::VectorXcd p = a.rows() == a.cols() && a.rows() > 1 ? Eigen::VectorXcd(Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(a).eigenvalues())
+            Eigen::VectorXcd p = a.rows() == a.cols() && a.rows() > 1 ? ctl::complex_eigen_decomposition(a, false).values
                                                                        : Eigen::VectorXcd(Eigen::Map<Eigen::VectorXcd>(a.data(), a.size()));
             d = ctl::damp(p, 0.0);
           }

@@ -1,6 +1,7 @@
 // lang/builtins/numeric_factorizations.cpp — matrix factorizations: svd (LAPACK dgesvd, as Octave,
 // so singular-vector signs agree), cond, chol, lu (partial pivoting) and qr (Householder).
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <lang/builtins/numeric_support.hpp>
 #include <lang/numeric/dense.hpp>
 #include <limits>
@@ -69,13 +70,15 @@ Values lower_upper(std::span<const Value> args, int nargout) {
   require_args("lu", args, 1, 1);
   Eigen::MatrixXd a = real_matrix(args[0], "lu");
   if (a.rows() != a.cols()) fail("lu", "only square matrices are supported");
-  Eigen::PartialPivLU<Eigen::MatrixXd> f(a);
+  const ctl::LuFactorization<double> f(a);
   Eigen::Index n = a.rows();
-  Eigen::MatrixXd lu = f.matrixLU();
+  const Eigen::MatrixXd& lu = f.packed();
   Eigen::MatrixXd l = Eigen::MatrixXd::Identity(n, n);
   l.triangularView<Eigen::StrictlyLower>() = lu.triangularView<Eigen::StrictlyLower>();
   Eigen::MatrixXd u = lu.triangularView<Eigen::Upper>();
-  Eigen::MatrixXd p = f.permutationP().toDenseMatrix().cast<double>();
+  // P A = L U: row k of P is the unit row of A's row row_permutation(k).
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index k = 0; k < n; ++k) p(k, f.row_permutation()(k)) = 1.0;
   if (nargout <= 1) return {Value::matrix(lu)};  // Y = lu(A): L and U in one matrix, as LAPACK's dgetrf
   if (nargout == 2) return {Value::matrix(Eigen::MatrixXd(p.transpose() * l)), Value::matrix(u)};
   return {Value::matrix(l), Value::matrix(u), Value::matrix(p)};
@@ -85,12 +88,12 @@ Values orthogonal_triangular(std::span<const Value> args, int nargout) {
   require_args("qr", args, 1, 2);
   Eigen::MatrixXd a = real_matrix(args[0], "qr");
   bool economy = args.size() > 1;
-  Eigen::HouseholderQR<Eigen::MatrixXd> f(a);
+  const ctl::HouseholderQr f(a);
   Eigen::Index m = a.rows(), n = a.cols(), k = std::min(m, n);
-  Eigen::MatrixXd r = f.matrixQR().triangularView<Eigen::Upper>();
+  Eigen::MatrixXd r = f.r();
   if (economy) r = Eigen::MatrixXd(r.topRows(k));
   if (nargout <= 1) return {Value::matrix(r)};
-  Eigen::MatrixXd q = f.householderQ();
+  Eigen::MatrixXd q = f.q();
   if (economy) q = Eigen::MatrixXd(q.leftCols(k));
   return {Value::matrix(q), Value::matrix(r)};
 }

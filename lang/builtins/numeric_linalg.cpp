@@ -1,6 +1,7 @@
 // lang/builtins/numeric_linalg.cpp — linear algebra: norm det inv trace rank eig expm pinv null kron.
 // norm of an LTI model is the frequency area's: norm(sys) calls h2norm(sys), norm(sys, Inf) hinfnorm.
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/matrix_exponential.hpp>
 #include <lang/builtins/numeric_support.hpp>
 #include <lang/numeric/dense.hpp>
@@ -38,7 +39,7 @@ double matrix_norm(const Value& v, double p, bool frobenius) {
   if (std::isinf(p) && p > 0) return a.cwiseAbs().rowwise().sum().maxCoeff();
   if (p == 2) {
     if (!v.is_complex()) return numeric::svd(v.to_eigen()).s.maxCoeff();
-    return Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues().maxCoeff();
+    return ctl::singular_values(a).maxCoeff();
   }
   fail("norm", "only p = 1, 2, Inf or 'fro' are supported for matrices");
 }
@@ -78,9 +79,10 @@ Values norm(Context& context, std::span<const Value> args, int nargout) {
 Value determinant(const Value& v) {
   require_numeric(v, "det");
   require_square(v, "det", "A must be a square matrix");
-  if (v.is_complex()) return from_matrix(Eigen::MatrixXcd::Constant(1, 1, v.to_eigen_complex().determinant()));
+  if (v.is_complex())
+    return from_matrix(Eigen::MatrixXcd::Constant(1, 1, ctl::LuFactorization<std::complex<double>>(v.to_eigen_complex()).determinant()));
   if (v.rows() == 0) return Value::number(1.0);
-  return Value::number(v.to_eigen().partialPivLu().determinant());
+  return Value::number(ctl::LuFactorization<double>(v.to_eigen()).determinant());
 }
 
 Value inverse(Context& context, const Value& v) {
@@ -88,19 +90,17 @@ Value inverse(Context& context, const Value& v) {
   require_square(v, "inverse", "argument must be a square matrix");
   Index n = v.rows();
   if (v.is_complex()) {
-    Eigen::MatrixXcd a = v.to_eigen_complex();
-    Eigen::FullPivLU<Eigen::MatrixXcd> lu(a);
-    if (!lu.isInvertible()) {
+    const ctl::LuFactorization<std::complex<double>> lu(v.to_eigen_complex());
+    if (lu.has_zero_pivot()) {
       context.warning("matrix singular to machine precision");
       return from_matrix(Eigen::MatrixXcd::Constant(n, n, std::numeric_limits<double>::infinity()));
     }
+    if (!(lu.rcond() > kEps)) context.warning("matrix singular to machine precision");
     return from_matrix(lu.inverse());
   }
   Eigen::MatrixXd a = v.to_eigen();
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
-  bool exactly_singular = false;
-  for (Index k = 0; k < n; ++k) exactly_singular |= lu.matrixLU()(k, k) == 0.0;
-  if (exactly_singular) {
+  const ctl::LuFactorization<double> lu(a);
+  if (lu.has_zero_pivot()) {
     context.warning("matrix singular to machine precision");
     return Value::matrix(Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity()));
   }
@@ -121,11 +121,12 @@ Values eig(std::span<const Value> args, int nargout) {
   if (v.dims().ndims() != 2 || v.rows() != v.cols())
     fail("eig", "argument must be a square matrix");
   if (v.is_complex()) {
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(v.to_eigen_complex(), nargout > 1);
-    if (nargout < 2) return {from_column(solver.eigenvalues())};
-    Value d = from_matrix(Eigen::MatrixXcd(solver.eigenvalues().asDiagonal()));
+    const ctl::ComplexEigenDecomposition e = ctl::complex_eigen_decomposition(v.to_eigen_complex(), nargout > 1);
+    if (!e.converged) fail("eig", "the QR algorithm did not converge");
+    if (nargout < 2) return {from_column(e.values)};
+    Value d = from_matrix(Eigen::MatrixXcd(e.values.asDiagonal()));
     d.mark_diagonal();
-    return {from_matrix(solver.eigenvectors()), d};
+    return {from_matrix(e.vectors), d};
   }
   Eigen::MatrixXd a = v.to_eigen();
   if (!a.allFinite()) fail("eig", "matrix must not contain Inf or NaN values");

@@ -2,6 +2,7 @@
 // pchip), trapz and polyfit.
 #include <lang/numeric/interpolation.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -61,7 +62,7 @@ Eigen::VectorXd spline_slopes(const Eigen::VectorXd& x, const Eigen::VectorXd& y
   a(m, m) = h(m - 2);
   r(m) = (h(m - 1) * h(m - 1) * delta(m - 2) + (2.0 * (h(m - 2) + h(m - 1)) + h(m - 1)) * h(m - 2) * delta(m - 1)) /
          (h(m - 2) + h(m - 1));
-  return a.partialPivLu().solve(r);
+  return LuFactorization<double>(a).solve(r);
 }
 
 int sign_of(double v) { return (v > 0) - (v < 0); }
@@ -196,12 +197,12 @@ Eigen::VectorXd polyfit(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int 
   }
   // Economy QR with Q formed explicitly, then R p = Qᵀ y, the way Octave's polyfit does it: exact
   // data then gives the same (often exact) coefficients.
-  Eigen::HouseholderQR<Eigen::MatrixXd> qr(vandermonde);
+  const HouseholderQr qr(vandermonde);
   Eigen::Index k = std::min<Eigen::Index>(x.size(), n + 1);
-  Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(x.size(), k);
-  Eigen::MatrixXd r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+  Eigen::MatrixXd q = qr.q().leftCols(k);
+  Eigen::MatrixXd r = qr.r().topRows(k);
   Eigen::VectorXd qty = q.transpose() * y;
-  if (k < n + 1) return vandermonde.completeOrthogonalDecomposition().solve(y);  // underdetermined
+  if (k < n + 1) return minimum_norm_solve(vandermonde, y);  // underdetermined
   return r.topLeftCorner(k, k).triangularView<Eigen::Upper>().solve(qty);
 }
 

@@ -1,5 +1,6 @@
 #include <ctl/analysis/dcgain.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/analysis/pole.hpp>
@@ -130,7 +131,7 @@ Eigen::MatrixXd dcgain(const StateSpace& model) {
   const Eigen::VectorXcd poles = pole(sys);
   if (((poles.array() - x).abs() > tol).all()) {
     const Eigen::MatrixXd shifted = x * Eigen::MatrixXd::Identity(n, n) - sys.a();
-    return sys.d() + sys.c() * shifted.partialPivLu().solve(sys.b());
+    return sys.d() + sys.c() * LuFactorization<double>(shifted).solve(sys.b());
   }
   Eigen::MatrixXd gain(p, m);
   for (Eigen::Index i = 0; i < p; ++i) {

@@ -1,5 +1,6 @@
 #include <ctl/analysis/staircase.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <limits>
 #include <string>
@@ -47,16 +48,15 @@ StaircaseForm controllability_staircase(const Eigen::Ref<const Eigen::MatrixXd>&
     if (drive.cols() == 0) break;
     // The rank from the singular values; the basis change from a Householder QR of the leading left
     // singular vectors, applied as reflections (O(n²·rank) per step instead of O(n³) for a full U).
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(drive, Eigen::ComputeThinU);
-    const Eigen::Index rank = (svd.singularValues().array() > tol).count();
+    const SingularValueFactors svd = singular_value_decomposition(drive, SvdVectors::Thin);
+    const Eigen::Index rank = (svd.s.array() > tol).count();
     if (rank > 0) {
-      const Eigen::HouseholderQR<Eigen::MatrixXd> qr(svd.matrixU().leftCols(rank));
-      const auto h = qr.householderQ();
-      form.a.bottomRows(rest).applyOnTheLeft(h.transpose());
-      form.a.rightCols(rest).applyOnTheRight(h);
-      form.b.bottomRows(rest).applyOnTheLeft(h.transpose());
-      form.c.rightCols(rest).applyOnTheRight(h);
-      form.q.rightCols(rest).applyOnTheRight(h);
+      const HouseholderQr h(svd.u.leftCols(rank));
+      h.apply_transpose_on_the_left(form.a.bottomRows(rest));
+      h.apply_on_the_right(form.a.rightCols(rest));
+      h.apply_transpose_on_the_left(form.b.bottomRows(rest));
+      h.apply_on_the_right(form.c.rightCols(rest));
+      h.apply_on_the_right(form.q.rightCols(rest));
     }
     // Below the rank the compressed block is zero up to tol; make it exactly zero so the form is exact.
     if (done == 0)

@@ -1,5 +1,6 @@
 #include <ctl/analysis/zero.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/analysis/minreal.hpp>
@@ -33,10 +34,10 @@ System reduce(System s, double tol) {
     Eigen::Index sigma = 0;
     Eigen::MatrixXd u = Eigen::MatrixXd::Identity(p, p);
     if (p > 0 && m > 0) {
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(s.d, Eigen::ComputeFullU);
-      u = svd.matrixU();
-      for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i)
-        if (svd.singularValues()(i) > tol) ++sigma;
+      const SingularValueFactors svd = singular_value_decomposition(s.d, SvdVectors::Full);
+      u = svd.u;
+      for (Eigen::Index i = 0; i < svd.s.size(); ++i)
+        if (svd.s(i) > tol) ++sigma;
     }
     const Eigen::MatrixXd cu = u.transpose() * s.c;
     const Eigen::MatrixXd du = u.transpose() * s.d;
@@ -45,22 +46,21 @@ System reduce(System s, double tol) {
     Eigen::Index rho = 0;
     Eigen::MatrixXd row_space;  // orthonormal basis of C2's numerical row space, n × ρ
     if (n > 0 && c2.rows() > 0) {
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c2, Eigen::ComputeThinV);
-      rho = (svd.singularValues().array() > tol).count();
-      row_space = svd.matrixV().leftCols(rho);
+      const SingularValueFactors svd = singular_value_decomposition(c2, SvdVectors::Thin);
+      rho = (svd.s.array() > tol).count();
+      row_space = svd.v.leftCols(rho);
     }
     if (rho == 0) return {std::move(s.a), std::move(s.b), std::move(c1), std::move(d1)};
     // New coordinates from the Householder reflections of a QR of that basis: the first ρ span C2's
     // row space (the states C2 sees, to be eliminated), the last ν = n − ρ its null space, so that
     // C2·H = [C22 0]. Reflections cost O(n²ρ) per round instead of O(n³) for a dense basis.
     const Eigen::Index nu = n - rho;
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(row_space);
-    const auto h = qr.householderQ();
+    const HouseholderQr h(row_space);
     Eigen::MatrixXd ah = s.a, bh = s.b, c1h = c1;
-    ah.applyOnTheLeft(h.transpose());
-    ah.applyOnTheRight(h);
-    bh.applyOnTheLeft(h.transpose());
-    c1h.applyOnTheRight(h);
+    h.apply_transpose_on_the_left(ah);
+    h.apply_on_the_right(ah);
+    h.apply_transpose_on_the_left(bh);
+    h.apply_on_the_right(c1h);
     System next;
     next.a = ah.bottomRightCorner(nu, nu);
     next.b = bh.bottomRows(nu);
@@ -144,8 +144,7 @@ PencilZeros system_zeros(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen
   // W from the QR factorization of [C D]ᵀ: its last nf columns span the null space of [C D].
   Eigen::MatrixXd cd(sigma, nf + sigma);
   cd << second.c, second.d;
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(cd.transpose());
-  const Eigen::MatrixXd w = qr.householderQ();
+  const Eigen::MatrixXd w = HouseholderQr(cd.transpose()).q();
   const Eigen::MatrixXd w1 = w.rightCols(nf);
   Eigen::MatrixXd ab(nf, nf + sigma);
   ab << second.a, second.b;
@@ -181,7 +180,7 @@ double siso_gain(const StateSpace& sys, const Eigen::Ref<const Eigen::VectorXcd>
   }
   const Eigen::MatrixXcd shifted =
       best_point * Eigen::MatrixXcd::Identity(n, n) - sys.a().cast<std::complex<double>>();
-  const Eigen::VectorXcd x = shifted.partialPivLu().solve(sys.b().cast<std::complex<double>>());
+  const Eigen::VectorXcd x = LuFactorization<std::complex<double>>(shifted).solve(sys.b().cast<std::complex<double>>());
   const std::complex<double> value = (sys.c().cast<std::complex<double>>() * x)(0, 0) + sys.d()(0, 0);
   // Interleave the factors so the running product stays near 1 in size.
   std::complex<double> ratio = value;

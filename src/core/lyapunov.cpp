@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <complex>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <sstream>
 #include <string>
@@ -75,10 +76,10 @@ Eigen::MatrixXd dlyap(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::R
   const Eigen::Index n = a.rows();
   if (n == 0) return Eigen::MatrixXd(0, 0);
   using Complex = std::complex<double>;
-  Eigen::ComplexSchur<Eigen::MatrixXcd> schur(a.cast<Complex>());
-  if (schur.info() != Eigen::Success) throw NumericError("dlyap: the Schur decomposition of A did not converge");
-  const Eigen::MatrixXcd& t = schur.matrixT();
-  const Eigen::MatrixXcd& u = schur.matrixU();
+  const ComplexSchurForm schur = complex_schur(a.cast<Complex>());
+  if (!schur.converged) throw NumericError("dlyap: the Schur decomposition of A did not converge");
+  const Eigen::MatrixXcd& t = schur.t;
+  const Eigen::MatrixXcd& u = schur.u;
   const Eigen::MatrixXcd qt = u.adjoint() * q.cast<Complex>() * u;
   Eigen::MatrixXcd y = Eigen::MatrixXcd::Zero(n, n);
   const double scale = std::max(1.0, t.cwiseAbs().maxCoeff());

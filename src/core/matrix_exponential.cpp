@@ -1,5 +1,6 @@
 #include <ctl/core/matrix_exponential.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <array>
 #include <cmath>
 #include <ctl/core/error.hpp>
@@ -41,7 +42,7 @@ Eigen::MatrixXd pade_low_degree(const Eigen::MatrixXd& a, const std::array<doubl
     power = power * a2;
   }
   const Eigen::MatrixXd u = a * u_inner;
-  return (v - u).partialPivLu().solve(v + u);
+  return LuFactorization<double>(v - u).solve(v + u);
 }
 
 Eigen::MatrixXd pade13(const Eigen::MatrixXd& a) {
@@ -55,7 +56,7 @@ Eigen::MatrixXd pade13(const Eigen::MatrixXd& a) {
       a * (a6 * (b[13] * a6 + b[11] * a4 + b[9] * a2) + b[7] * a6 + b[5] * a4 + b[3] * a2 + b[1] * identity);
   const Eigen::MatrixXd v =
       a6 * (b[12] * a6 + b[10] * a4 + b[8] * a2) + b[6] * a6 + b[4] * a4 + b[2] * a2 + b[0] * identity;
-  return (v - u).partialPivLu().solve(v + u);
+  return LuFactorization<double>(v - u).solve(v + u);
 }
 
 void check_hold_arguments(const char* function, const Eigen::Ref<const Eigen::MatrixXd>& a,

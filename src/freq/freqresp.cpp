@@ -1,5 +1,6 @@
 #include <ctl/freq/freqresp.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/core/error.hpp>
@@ -180,7 +181,7 @@ SigmaResponse singular_values(const std::vector<Eigen::MatrixXcd>& h, Eigen::Ind
       r.sv.col(k).setConstant(std::numeric_limits<double>::infinity());
       continue;
     }
-    r.sv.col(k) = Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues();
+    r.sv.col(k) = ctl::singular_values(g);
   }
   return r;
 }

@@ -1,5 +1,7 @@
 #include "imaginary_axis.hpp"
 
+#include <ctl/core/dense.hpp>
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <ctl/core/eigenvalues.hpp>
@@ -13,10 +15,15 @@ std::optional<std::vector<double>> singular_value_crossings(const Realization& g
   const double g2 = gamma * gamma;
   const Eigen::MatrixXd r = g.d.transpose() * g.d - g2 * Eigen::MatrixXd::Identity(m, m);
   const Eigen::MatrixXd s = g.d * g.d.transpose() - g2 * Eigen::MatrixXd::Identity(p, p);
-  Eigen::FullPivLU<Eigen::MatrixXd> rlu(r), slu(s);
+  const LuFactorization<double> rlu(r), slu(s);
   const double rs = std::max(1.0, g2);
-  if (rlu.rank() < m || std::abs(rlu.determinant()) < 1e-13 * std::pow(rs, static_cast<double>(m))) return std::nullopt;
-  if (slu.rank() < p || std::abs(slu.determinant()) < 1e-13 * std::pow(rs, static_cast<double>(p))) return std::nullopt;
+  // Singular (or nearly, relative to gamma²) R or S: the Hamiltonian test does not apply.
+  const auto singular = [rs](const LuFactorization<double>& lu) {
+    const double n = static_cast<double>(lu.size());
+    return !(lu.rcond() > n * std::numeric_limits<double>::epsilon()) ||
+           std::abs(lu.determinant()) < 1e-13 * std::pow(rs, n);
+  };
+  if (singular(rlu) || singular(slu)) return std::nullopt;
   const Eigen::MatrixXd rinv_dtc = rlu.solve(g.d.transpose() * g.c);
   const Eigen::MatrixXd rinv_bt = rlu.solve(g.b.transpose());
   Eigen::MatrixXd h(2 * n, 2 * n);
@@ -61,12 +68,12 @@ std::optional<Realization> bilinear_to_continuous(const Realization& g) {
   const Eigen::Index n = g.a.rows();
   if (n == 0) return g;
   const Eigen::MatrixXd ia = Eigen::MatrixXd::Identity(n, n) + g.a;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(ia);
+  const LuFactorization<double> lu(ia);
   if (!(lu.rcond() > 1e-12)) return std::nullopt;
   Realization r;
   const Eigen::MatrixXd inv_b = lu.solve(g.b);
   // C (I + A)⁻¹ as the transpose of (I + A)'⁻¹ C'.
-  const Eigen::MatrixXd c_inv = ia.transpose().partialPivLu().solve(g.c.transpose()).transpose();
+  const Eigen::MatrixXd c_inv = LuFactorization<double>(ia.transpose()).solve(g.c.transpose()).transpose();
   r.a = lu.solve(g.a - Eigen::MatrixXd::Identity(n, n));
   r.b = std::sqrt(2.0) * inv_b;
   r.c = std::sqrt(2.0) * c_inv;

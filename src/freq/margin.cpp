@@ -1,5 +1,6 @@
 #include <ctl/freq/margin.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -179,7 +180,7 @@ double closed_loop_stable(const StateSpace& loop) {
     sys = absorb_discrete_delay(loop);
   }
   const Eigen::Index p = sys.outputs();
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(p, p) + sys.d());
+  const LuFactorization<double> lu(Eigen::MatrixXd::Identity(p, p) + sys.d());
   if (!(lu.rcond() > 1e-12)) return kNaN;  // the loop is improper: 1 + D = 0
   if (sys.states() == 0) return 1.0;
   const Eigen::MatrixXd acl = sys.a() - sys.b() * lu.solve(sys.c());

@@ -1,5 +1,6 @@
 #include <ctl/freq/norm.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
 #include <ctl/core/eigenvalues.hpp>
@@ -24,12 +25,12 @@ double largest_singular_value(const Eigen::MatrixXcd& h) {
   if (h.size() == 0) return 0.0;
   if (!h.allFinite()) return kInf;
   if (h.size() == 1) return std::abs(h(0, 0));
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(h).singularValues()(0);
+  return singular_values(h)(0);
 }
 
 double largest_singular_value(const Eigen::MatrixXd& d) {
   if (d.size() == 0) return 0.0;
-  return Eigen::JacobiSVD<Eigen::MatrixXd>(d).singularValues()(0);
+  return singular_values(d)(0);
 }
 
 // Peak over a dense grid, refined by golden-section search between the neighbours of the best point.

@@ -1,5 +1,6 @@
 #include <ctl/model/evaluate.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <limits>
 
@@ -41,9 +42,9 @@ Reduced reduce(const StateSpace& sys) {
   const Eigen::MatrixXd c = k > 0 ? detail::vcat(sys.c(), w.c2) : sys.c();
   r.d = k > 0 ? detail::block2(sys.d(), w.d12, w.d21, w.d22) : sys.d();
   if (n > 0) {
-    Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(sys.a());
-    const Eigen::MatrixXd q = hess.matrixQ();
-    r.h = hess.matrixH();
+    const HessenbergForm hess = hessenberg(sys.a());
+    const Eigen::MatrixXd& q = hess.q;
+    r.h = hess.h;
     r.b = q.transpose() * b;
     r.c = c * q;
     r.scale = sys.a().cwiseAbs().colwise().sum().maxCoeff();
@@ -93,8 +94,8 @@ Eigen::MatrixXcd evaluate_reduced(const StateSpace& sys, const Reduced& r, Compl
     if (!delta.allFinite()) return infinite(p, m);
     // w = Δ z and z = P21 u + P22 w, so w = (I - Δ P22)⁻¹ Δ P21 u.
     Eigen::MatrixXcd loop = Eigen::MatrixXcd::Identity(k, k) - delta.asDiagonal() * full.bottomRightCorner(k, k);
-    Eigen::FullPivLU<Eigen::MatrixXcd> lu(loop);
-    if (!lu.isInvertible()) return infinite(p, m);
+    const LuFactorization<Complex> lu(loop);
+    if (!(lu.rcond() > static_cast<double>(k) * std::numeric_limits<double>::epsilon())) return infinite(p, m);
     if (m > 0 && p > 0) g += full.topRightCorner(p, k) * lu.solve(delta.asDiagonal() * full.bottomLeftCorner(k, m));
   }
   for (Eigen::Index j = 0; j < m; ++j) g.col(j) *= delay_factor(sys.ts(), s, sys.input_delay()(j));

@@ -1,5 +1,6 @@
 #include "lft.hpp"
 
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <limits>
 
@@ -145,13 +146,6 @@ Lft block_diagonal(const Lft& first, const Lft& second) {
   return out;
 }
 
-// lu.solve(rhs), also for an empty right-hand side (Eigen's triangular solver touches coefficient
-// (0, 0) even when there are no columns).
-MatrixXd solve(const Eigen::PartialPivLU<MatrixXd>& lu, const MatrixXd& rhs) {
-  if (rhs.size() == 0) return rhs;
-  return lu.solve(rhs);
-}
-
 Lft interconnect(const Lft& lft, const Eigen::Ref<const MatrixXd>& k, const Eigen::Ref<const MatrixXd>& e,
                  const Eigen::Ref<const MatrixXd>& f, const Eigen::Ref<const MatrixXd>& g, const std::string& function,
                  const std::string& singular_message) {
@@ -165,12 +159,12 @@ Lft interconnect(const Lft& lft, const Eigen::Ref<const MatrixXd>& k, const Eige
   const MatrixXd loop = MatrixXd::Identity(ny, ny) - dyu * k;
   MatrixXd yx = cy, yv = dyu * e, yw = dyw;
   if (ny > 0) {
-    const Eigen::PartialPivLU<MatrixXd> lu(loop);
+    const LuFactorization<double> lu(loop);
     if (!(lu.rcond() > 10.0 * std::numeric_limits<double>::epsilon()))
       throw NumericError(function + ": " + singular_message);
-    yx = solve(lu, cy);
-    yv = solve(lu, yv);
-    yw = solve(lu, dyw);
+    yx = lu.solve(cy);
+    yv = lu.solve(yv);
+    yw = lu.solve(dyw);
   }
   const MatrixXd uv = k * yv + e;  // u in terms of v
   Lft out;

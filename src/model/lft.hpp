@@ -45,9 +45,6 @@ Lft interconnect(const Lft& lft, const Eigen::Ref<const Eigen::MatrixXd>& k, con
                  const Eigen::Ref<const Eigen::MatrixXd>& f, const Eigen::Ref<const Eigen::MatrixXd>& g,
                  const std::string& function, const std::string& singular_message);
 
-/// lu.solve(rhs) that also accepts a right-hand side with no rows or columns.
-Eigen::MatrixXd solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::MatrixXd& rhs);
-
 /// left * right (right first), states [x_left; x_right]; errors name `function`.
 StateSpace multiply(const StateSpace& left, const StateSpace& right, const std::string& function);
 /// The gains (pick: count × p1, place: m2 × count) routing outputs1 to inputs2 for series.

@@ -1,5 +1,7 @@
 #include <ctl/model/pade.hpp>
 
+#include <ctl/core/dense.hpp>
+#include <limits>
 #include <cmath>
 #include <ctl/core/error.hpp>
 #include <utility>
@@ -165,14 +167,10 @@ StateSpace pade(const StateSpace& sys, int order) {
     const Realization delta = delay_bank(id.tau, order, sys.ts());
     const Eigen::Index k = id.size(), n = sys.states(), nd = delta.a.rows();
     const Eigen::MatrixXd e = Eigen::MatrixXd::Identity(k, k) - id.d22 * delta.d;
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(e);
-    if (!lu.isInvertible())
+    const LuFactorization<double> lu(e);
+    if (!(lu.rcond() > static_cast<double>(k) * std::numeric_limits<double>::epsilon()))
       throw NumericError("pade: the loop through the internal delays is singular (I - D22*Dd is not invertible)");
-    // Eigen's triangular solves dereference the data of an empty right-hand side (no states, no inputs).
-    const auto solve = [&](const Eigen::MatrixXd& rhs) -> Eigen::MatrixXd {
-      return rhs.cols() == 0 ? Eigen::MatrixXd(k, 0) : Eigen::MatrixXd(lu.solve(rhs));
-    };
-    const Eigen::MatrixXd zx = solve(id.c2), zu = solve(id.d21), zd = solve(id.d22 * delta.c);
+    const Eigen::MatrixXd zx = lu.solve(id.c2), zu = lu.solve(id.d21), zd = lu.solve(id.d22 * delta.c);
     // w = Cd xd + Dd z
     const Eigen::MatrixXd wx = delta.d * zx, wu = delta.d * zu, wd = delta.c + delta.d * zd;
     Realization closed;

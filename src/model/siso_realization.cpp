@@ -1,5 +1,6 @@
 #include "siso_realization.hpp"
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <ctl/core/eigenvalues.hpp>
 #include <limits>
@@ -65,9 +66,9 @@ Eigen::Index controllable_part(Eigen::MatrixXd& a, const Eigen::VectorXd& b, Eig
   }
   // The Hessenberg reduction's Q fixes e1, so b stays beta e1 while a becomes Hessenberg; a zero
   // subdiagonal entry marks the end of the controllable subspace.
-  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hessenberg(a);
-  const Eigen::MatrixXd q = hessenberg.matrixQ();
-  a = hessenberg.matrixH();
+  const HessenbergForm form = hessenberg(a);
+  const Eigen::MatrixXd q = form.q;
+  a = form.h;
   c = c * q;
   Eigen::Index k = 1;
   while (k < n && std::abs(a(k, k - 1)) > tol) ++k;

@@ -1,6 +1,7 @@
 // Algebra of state-space models: sums and products are parallel and series connections (see
 // state_space_connections.cpp); the inverse works on the delay-free part around internal delays.
 #include <ctl/core/error.hpp>
+#include <ctl/core/dense.hpp>
 #include <ctl/model/arithmetic.hpp>
 #include <ctl/model/connections.hpp>
 #include <limits>
@@ -77,15 +78,15 @@ StateSpace inverse(const StateSpace& a, const std::string& function) {
           "cannot invert a model with input or output delays (the inverse would need a negative delay)");
   const Lft l = detail::to_lft(a);
   const Index m = l.m, k = l.k();
-  const Eigen::PartialPivLU<MatrixXd> lu(l.d.topLeftCorner(m, m));
+  const LuFactorization<double> lu(l.d.topLeftCorner(m, m));
   if (m > 0 && !(lu.rcond() > 10.0 * std::numeric_limits<double>::epsilon()))
     throw NumericError(function + ": D is singular, so the inverse is not proper");
   // From y = Cy x + Dyu u + Dyw w solve u = Dyu⁻¹ (y - Cy x - Dyw w) and substitute; the internal
   // channels w, z keep their delays.
   const MatrixXd bu = l.b.leftCols(m), bw = l.b.rightCols(k), cy = l.c.topRows(m), cz = l.c.bottomRows(k);
   const MatrixXd dyw = l.d.topRightCorner(m, k), dzu = l.d.bottomLeftCorner(k, m), dzw = l.d.bottomRightCorner(k, k);
-  const MatrixXd di_cy = detail::solve(lu, cy), di_dyw = detail::solve(lu, dyw);
-  const MatrixXd di = m > 0 ? MatrixXd(lu.inverse()) : MatrixXd(0, 0);
+  const MatrixXd di_cy = lu.solve(cy), di_dyw = lu.solve(dyw);
+  const MatrixXd di = lu.inverse();
   Lft r = l;
   r.a = l.a - bu * di_cy;
   r.b = detail::hcat(bu * di, bw - bu * di_dyw);

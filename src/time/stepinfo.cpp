@@ -1,6 +1,7 @@
 // stepinfo: characteristics from the exact step response (continuous) or from samples (data, discrete).
 #include <ctl/time/stepinfo.hpp>
 
+#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
 #include <ctl/core/eigenvalues.hpp>
@@ -284,7 +285,7 @@ std::vector<std::vector<StepInfo>> stepinfo(const StateSpace& sys, const StepInf
   MatrixXd y_final = sys.d();
   if (n > 0) {
     const MatrixXd a = sys.is_discrete() ? MatrixXd(MatrixXd::Identity(n, n) - sys.a()) : MatrixXd(-sys.a());
-    y_final += sys.c() * a.partialPivLu().solve(sys.b());
+    y_final += sys.c() * LuFactorization<double>(a).solve(sys.b());
   }
   if (sys.is_discrete() || sys.has_internal_delay()) {
     // Sampled data: discrete samples are the response; internal delays are simulated finely.

@@ -2,6 +2,7 @@
 // the staircase form's defining properties, isstable and isproper. Expected values are analytic
 // or Octave's (quoted where used: zero of ss(A, 0, 0, 0) is eig(A); of a G ≡ 0 model, none).
 #include <ctl/analysis/controllability.hpp>
+#include <ctl/core/dense.hpp>
 #include <ctl/analysis/dcgain.hpp>
 #include <ctl/analysis/evalfr.hpp>
 #include <ctl/analysis/isproper.hpp>
@@ -89,9 +90,7 @@ TEST(ZeroStructure, GainNeedsSiso) {
 
 TEST(Staircase, FormIsAnOrthogonalSimilarityWithZeroBlocks) {
   // 4 states, 2 inputs, one uncontrollable mode hidden by a rotation.
-  const Eigen::MatrixXd rotation = Eigen::HouseholderQR<Eigen::MatrixXd>(
-                                       mat({{1, 2, 0, 1}, {0, 1, 3, 0}, {1, 0, 1, 2}, {2, 1, 0, 1}}))
-                                       .householderQ();
+  const Eigen::MatrixXd rotation = ctl::HouseholderQr(mat({{1, 2, 0, 1}, {0, 1, 3, 0}, {1, 0, 1, 2}, {2, 1, 0, 1}})).q();
   const Eigen::MatrixXd a0 = mat({{-1, 1, 0, 0}, {0, -2, 1, 0}, {0, 0, -3, 0}, {0, 0, 0, -4}});
   const Eigen::MatrixXd b0 = mat({{0, 1}, {0, 0}, {1, 0}, {0, 0}});
   const Eigen::MatrixXd a = rotation * a0 * rotation.transpose(), b = rotation * b0;
@@ -207,8 +206,7 @@ struct HiddenModes {
 };
 HiddenModes hidden_modes() {
   const Eigen::MatrixXd rotation =
-      Eigen::HouseholderQR<Eigen::MatrixXd>(test::mat({{1, 2, 0, 1}, {0, 1, 3, 0}, {1, 0, 1, 2}, {2, 1, 0, 1}}))
-          .householderQ();
+      ctl::HouseholderQr(test::mat({{1, 2, 0, 1}, {0, 1, 3, 0}, {1, 0, 1, 2}, {2, 1, 0, 1}})).q();
   const Eigen::MatrixXd a0 = test::mat({{-1, 0, 0, 0}, {0, -2, 0, 0}, {0, 0, -3, 0}, {0, 0, 0, -4}});
   const Eigen::MatrixXd b0 = test::mat({{1, 0}, {0, 1}, {0, 0}, {1, 1}});
   const Eigen::MatrixXd c0 = test::mat({{1, 1, 1, 0}});

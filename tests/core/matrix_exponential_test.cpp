@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <ctl/core/error.hpp>
 #include <ctl/core/matrix_exponential.hpp>
@@ -79,7 +80,7 @@ TEST(ZohIntegrals, ClosedFormForInvertibleA) {
   const auto zoh = ctl::zoh_integrals(a, b, h);
   const MatrixXd phi = ctl::expm(a * h);
   expect_matrix_near(zoh.phi, phi, 1e-14);
-  expect_matrix_near(zoh.gamma, a.partialPivLu().solve((phi - MatrixXd::Identity(2, 2)) * b), 1e-14);
+  expect_matrix_near(zoh.gamma, ctl::LuFactorization<double>(a).solve((phi - MatrixXd::Identity(2, 2)) * b), 1e-14);
 }
 
 // A double integrator: Φ = [1 h; 0 1], Γ = [h²/2; h].

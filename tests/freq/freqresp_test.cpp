@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/core/error.hpp>
@@ -280,8 +281,7 @@ TEST(HessenbergSolver, MatchesDenseSolveOnRandomSystems) {
   std::srand(7);
   for (int n : {1, 2, 5, 40}) {
     const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
-    Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(a);
-    const Eigen::MatrixXd h = hess.matrixH();
+    const Eigen::MatrixXd h = ctl::hessenberg(a).h;
     const ctl::ShiftedHessenbergSolver solver(h);
     const Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Random(n, 3);
     for (Complex s : {Complex(0, 0.3), Complex(1.5, -2.0), Complex(-0.2, 10.0)}) {
@@ -314,7 +314,7 @@ TEST(Freqresp, LargeModelMatchesDenseEvaluation) {
   const ctl::FrequencyEvaluator eval(g);
   for (double wk : {0.0, 0.5, 7.0, 300.0}) {
     const Eigen::MatrixXcd m = Complex(0, wk) * Eigen::MatrixXcd::Identity(n, n) - a.cast<Complex>();
-    const Eigen::MatrixXcd expected = c.cast<Complex>() * m.partialPivLu().solve(b.cast<Complex>());
+    const Eigen::MatrixXcd expected = c.cast<Complex>() * ctl::LuFactorization<Complex>(m).solve(b.cast<Complex>());
     EXPECT_LT((eval.at_frequency(wk) - expected).norm(), 1e-10 * expected.norm());
   }
 }

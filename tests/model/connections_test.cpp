@@ -2,6 +2,7 @@
 // connections.m) and, for delays (which Octave does not model), against the analytic algebra of the
 // blocks' frequency responses.
 #include <ctl/model/arithmetic.hpp>
+#include <ctl/core/eigenvalues.hpp>
 #include <ctl/model/connections.hpp>
 
 #include <algorithm>
@@ -29,7 +30,7 @@ StateSpace plant() { return StateSpace(mat({{0, 1}, {-2, -3}}), mat({{0}, {1}}),
 StateSpace lag() { return StateSpace(mat({{-1}}), mat({{1}}), mat({{1}}), mat({{0}})); }  // 1/(s+1)
 
 Eigen::VectorXcd sorted_eigenvalues(const Eigen::MatrixXd& a) {
-  Eigen::VectorXcd e = a.eigenvalues();
+  Eigen::VectorXcd e = ctl::eigenvalues(a);
   std::sort(e.data(), e.data() + e.size(), [](Complex x, Complex y) {
     return x.real() < y.real() || (x.real() == y.real() && x.imag() < y.imag());
   });

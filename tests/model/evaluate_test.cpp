@@ -1,6 +1,7 @@
 // evaluate(): transfer matrices of state-space models at complex points, checked against the
 // analytic rational functions and delay factors.
 #include <ctl/model/evaluate.hpp>
+#include <ctl/core/dense.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +44,7 @@ TEST(Evaluate, MimoMatchesResolvent) {
   const MatrixXd d = mat({{0.5, 0}, {0, -1}});
   const StateSpace g(a, b, c, d);
   const Complex s(0.3, 1.7);
-  const Eigen::MatrixXcd resolvent = (s * Eigen::MatrixXcd::Identity(3, 3) - a.cast<Complex>()).inverse();
+  const Eigen::MatrixXcd resolvent = ctl::LuFactorization<Complex>(s * Eigen::MatrixXcd::Identity(3, 3) - a.cast<Complex>()).inverse();
   const Eigen::MatrixXcd expected = d.cast<Complex>() + c.cast<Complex>() * resolvent * b.cast<Complex>();
   const Eigen::MatrixXcd actual = evaluate(g, s);
   ASSERT_EQ(actual.rows(), 2);

@@ -1,6 +1,7 @@
 // LtiModel: MATLAB's form precedence, static gains, the fall back to state space for delays, MIMO
 // feedback and inverses of rational models. Expected values are the algebra of the operands'
 // responses at test points (an independent reference for any connection) and analytic results.
+#include <ctl/core/dense.hpp>
 #include <ctl/model/conversions.hpp>
 #include <ctl/model/lti.hpp>
 
@@ -15,6 +16,8 @@ using test::expect_matrix_near;
 using test::mat;
 using test::vec;
 using Form = LtiModel::Form;
+
+Eigen::MatrixXcd inverse_of(const Eigen::MatrixXcd& m) { return LuFactorization<Complex>(m).inverse(); }
 
 TransferFunction tf_g() { return TransferFunction(Polynomial({1, 3}), Polynomial({1, 3, 2})); }
 TransferFunction tf_lag() { return TransferFunction(Polynomial({1}), Polynomial({1, 1})); }
@@ -143,7 +146,7 @@ TEST(LtiModel, MimoTransferFunctionFeedbackStaysTransferFunction) {
   ASSERT_TRUE(loop.is_tf());
   for (const Complex s : kPoints) {
     const Eigen::MatrixXcd gs = evaluate(g, s), ks = evaluate(k, s);
-    const Eigen::MatrixXcd expected = (Eigen::MatrixXcd::Identity(2, 2) + gs * ks).inverse() * gs;
+    const Eigen::MatrixXcd expected = inverse_of(Eigen::MatrixXcd::Identity(2, 2) + gs * ks) * gs;
     expect_matrix_near(evaluate(loop, s), expected, 1e-9, "(I + G K)^-1 G");
   }
 }
@@ -157,7 +160,7 @@ TEST(LtiModel, MimoFeedbackOnSelectedChannels) {
     const Eigen::MatrixXcd gs = evaluate(g, s);
     Eigen::MatrixXcd hs = Eigen::MatrixXcd::Zero(2, 2);
     hs(0, 1) = evaluate(h, s)(0, 0);  // u1 -= h y2
-    const Eigen::MatrixXcd expected = (Eigen::MatrixXcd::Identity(2, 2) + gs * hs).inverse() * gs;
+    const Eigen::MatrixXcd expected = inverse_of(Eigen::MatrixXcd::Identity(2, 2) + gs * hs) * gs;
     expect_matrix_near(evaluate(loop, s), expected, 1e-9, "selected feedback");
   }
 }
@@ -214,7 +217,7 @@ TEST(LtiModel, MimoInverseOfTransferFunction) {
   const LtiModel inverse = inv(LtiModel(g));
   ASSERT_TRUE(inverse.is_tf());
   for (const Complex s : kPoints)
-    expect_matrix_near(evaluate(inverse, s), evaluate(LtiModel(g), s).inverse(), 1e-9, "inv(G)");
+    expect_matrix_near(evaluate(inverse, s), inverse_of(evaluate(LtiModel(g), s)), 1e-9, "inv(G)");
 }
 
 TEST(LtiModel, PowersOfS) {
@@ -281,7 +284,7 @@ TEST(LtiModel, DiscreteMimoFeedback) {
     const Complex z = frequency_point(0.1, w);
     const Eigen::MatrixXcd gz = evaluate(LtiModel(g), z);
     const Eigen::MatrixXcd k = mat({{0.5, 0}, {0, 0.25}}).cast<Complex>();
-    expect_matrix_near(evaluate(loop, z), (Eigen::MatrixXcd::Identity(2, 2) + gz * k).inverse() * gz, 1e-9,
+    expect_matrix_near(evaluate(loop, z), inverse_of(Eigen::MatrixXcd::Identity(2, 2) + gz * k) * gz, 1e-9,
                        "discrete MIMO loop");
   }
 }
