@@ -3,8 +3,8 @@
 // similarity from the QR of sin(i·j + 1)) and times Octave's bode on them.
 #include <benchmark/benchmark.h>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/freq/freqresp.hpp>
 
 namespace {

@@ -3,8 +3,8 @@
 // from the QR of sin(i·j + 1)) and times Octave's step on it over t = linspace(0, 20, 50001).
 #include <benchmark/benchmark.h>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/time/time_response.hpp>
 
 namespace {

@@ -2,9 +2,9 @@
 // matrix operators go through Eigen (LU for square systems, QR least squares otherwise).
 #include <lang/ops.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 
 namespace ctl::lang {

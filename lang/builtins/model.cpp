@@ -2,7 +2,6 @@
 // and the polynomial functions (roots poly conv deconv polyval residue). Each is a thin call into
 // libctl (include/ctl/model/, include/ctl/analysis/, include/ctl/core/polynomial.hpp).
 #include <cmath>
-#include <ctl/core/dense.hpp>
 #include <ctl/analysis/controllability.hpp>
 #include <ctl/analysis/damp.hpp>
 #include <ctl/analysis/dcgain.hpp>
@@ -12,6 +11,7 @@
 #include <ctl/analysis/minreal.hpp>
 #include <ctl/analysis/pole.hpp>
 #include <ctl/analysis/zero.hpp>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/polynomial.hpp>
 #include <ctl/model/conversions.hpp>
 #include <ctl/model/lti.hpp>

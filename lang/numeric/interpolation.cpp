@@ -2,10 +2,10 @@
 // pchip), trapz and polyfit.
 #include <lang/numeric/interpolation.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <vector>
 

@@ -1,10 +1,10 @@
 #include <ctl/analysis/dcgain.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/analysis/pole.hpp>
 #include <ctl/analysis/zero.hpp>
+#include <ctl/core/dense.hpp>
 #include <limits>
 #include <vector>
 

@@ -1,10 +1,10 @@
 #include <ctl/analysis/zero.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
 #include <ctl/analysis/minreal.hpp>
 #include <ctl/analysis/pole.hpp>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/model/conversions.hpp>

@@ -1,8 +1,8 @@
 #include <ctl/core/matrix_exponential.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <array>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <string>
 

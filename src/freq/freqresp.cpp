@@ -1,8 +1,8 @@
 #include <ctl/freq/freqresp.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/freq/frequency_evaluator.hpp>
 #include <ctl/freq/frequency_grid.hpp>

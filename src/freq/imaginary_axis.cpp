@@ -1,11 +1,11 @@
 #include "imaginary_axis.hpp"
 
-#include <ctl/core/dense.hpp>
-#include <limits>
 #include <algorithm>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <ctl/core/error.hpp>
+#include <limits>
 
 namespace ctl::detail {
 

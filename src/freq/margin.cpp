@@ -1,14 +1,14 @@
 #include <ctl/freq/margin.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <ctl/core/error.hpp>
+#include <ctl/freq/freqresp.hpp>
 #include <ctl/freq/frequency_evaluator.hpp>
 #include <ctl/freq/frequency_grid.hpp>
-#include <ctl/freq/freqresp.hpp>
 #include <limits>
 #include <numbers>
 #include <optional>

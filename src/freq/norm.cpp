@@ -1,8 +1,8 @@
 #include <ctl/freq/norm.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/core/lyapunov.hpp>

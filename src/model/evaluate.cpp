@@ -1,7 +1,7 @@
 #include <ctl/model/evaluate.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <limits>
 
 #include "blocks.hpp"

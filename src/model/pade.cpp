@@ -1,9 +1,9 @@
 #include <ctl/model/pade.hpp>
 
-#include <ctl/core/dense.hpp>
-#include <limits>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
+#include <limits>
 #include <utility>
 #include <vector>
 

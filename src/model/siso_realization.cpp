@@ -1,7 +1,7 @@
 #include "siso_realization.hpp"
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <limits>
 #include <vector>

@@ -1,7 +1,7 @@
 // Algebra of state-space models: sums and products are parallel and series connections (see
 // state_space_connections.cpp); the inverse works on the delay-free part around internal delays.
-#include <ctl/core/error.hpp>
 #include <ctl/core/dense.hpp>
+#include <ctl/core/error.hpp>
 #include <ctl/model/arithmetic.hpp>
 #include <ctl/model/connections.hpp>
 #include <limits>

@@ -1,9 +1,9 @@
 // stepinfo: characteristics from the exact step response (continuous) or from samples (data, discrete).
 #include <ctl/time/stepinfo.hpp>
 
-#include <ctl/core/dense.hpp>
 #include <algorithm>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/core/matrix_exponential.hpp>

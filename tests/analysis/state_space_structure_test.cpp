@@ -2,7 +2,6 @@
 // the staircase form's defining properties, isstable and isproper. Expected values are analytic
 // or Octave's (quoted where used: zero of ss(A, 0, 0, 0) is eig(A); of a G ≡ 0 model, none).
 #include <ctl/analysis/controllability.hpp>
-#include <ctl/core/dense.hpp>
 #include <ctl/analysis/dcgain.hpp>
 #include <ctl/analysis/evalfr.hpp>
 #include <ctl/analysis/isproper.hpp>
@@ -10,6 +9,7 @@
 #include <ctl/analysis/pole.hpp>
 #include <ctl/analysis/staircase.hpp>
 #include <ctl/analysis/zero.hpp>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/core/polynomial.hpp>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/core/matrix_exponential.hpp>
 

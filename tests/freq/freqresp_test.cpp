@@ -1,13 +1,13 @@
 #include <gtest/gtest.h>
 
-#include <ctl/core/dense.hpp>
 #include <cmath>
 #include <complex>
+#include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
 #include <ctl/freq/decibel.hpp>
+#include <ctl/freq/freqresp.hpp>
 #include <ctl/freq/frequency_evaluator.hpp>
 #include <ctl/freq/frequency_grid.hpp>
-#include <ctl/freq/freqresp.hpp>
 #include <ctl/freq/hessenberg_solver.hpp>
 #include <numbers>
 

@@ -1,7 +1,7 @@
 // evaluate(): transfer matrices of state-space models at complex points, checked against the
 // analytic rational functions and delay factors.
-#include <ctl/model/evaluate.hpp>
 #include <ctl/core/dense.hpp>
+#include <ctl/model/evaluate.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
