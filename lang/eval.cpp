@@ -13,8 +13,6 @@ namespace ctl::lang {
 
 namespace {
 
-bool is_truthy_scalar(const Value& v) { return v.scalar() != 0.0; }
-
 // A:B:C as MATLAB computes it: n = floor((C - A) / B + tolerance) + 1 elements A + k B.
 Value make_range(double a, double step, double b) {
   if (std::isnan(a) || std::isnan(step) || std::isnan(b)) return Value::number(NAN);

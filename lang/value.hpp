@@ -13,7 +13,7 @@
 // to and from Eigen and libctl live in lang/convert.hpp, included by registry.hpp).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <cstdint>
 #include <ctl/model/state_space.hpp>

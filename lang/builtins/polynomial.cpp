@@ -13,13 +13,6 @@ namespace {
 
 using cd = std::complex<double>;
 
-
-// Keeps the orientation of x for vectors given as rows.
-Value shaped_like(const Value& x, const Eigen::VectorXd& v) {
-  if (x.rows() == 1) return Value::matrix(Eigen::MatrixXd(v.transpose()));
-  return Value::column(v);
-}
-
 // Coefficients of p(a + t) in ascending powers of t (Taylor shift).
 std::vector<cd> shifted_ascending(const Eigen::VectorXd& descending, cd a) {
   std::vector<cd> c(descending.data(), descending.data() + descending.size());  // descending

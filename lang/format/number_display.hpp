@@ -15,7 +15,7 @@
 // This layer knows nothing about the interpreter's Value: callers pass a view of column-major data.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <string_view>

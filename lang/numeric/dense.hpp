@@ -3,7 +3,7 @@
 // signs agree with Octave's output.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace ctl::lang::numeric {
 

@@ -2,7 +2,7 @@
 // for the builtins interp1, trapz and polyfit. Polynomials use descending powers, as MATLAB.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <limits>
 #include <string>
 

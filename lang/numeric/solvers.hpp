@@ -2,7 +2,7 @@
 // (fminsearch) for the script language's builtins of the same names.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <functional>
 
 namespace ctl::lang::numeric {

@@ -2,7 +2,7 @@
 // in zero-pole-gain form, and the delay factor of a channel at a point.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <complex>
 #include <ctl/core/polynomial.hpp>

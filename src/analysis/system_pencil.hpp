@@ -2,7 +2,7 @@
 // the system pencil, shared by zero, dcgain and minreal.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <string_view>
 

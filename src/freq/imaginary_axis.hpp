@@ -2,7 +2,7 @@
 // frequencies where a frequency response meets a level (internal to ctl_freq).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
 

@@ -3,7 +3,7 @@
 // delays produce them all the time.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace ctl::detail {
 

@@ -5,7 +5,7 @@
 // std::nullopt and the LTI layer falls back to ss).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/core/error.hpp>
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 // src/model/delay_checks.hpp — private: the delay checks tf and zpk share (same wording as ss).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <ctl/core/error.hpp>
 #include <ctl/model/sample_time.hpp>

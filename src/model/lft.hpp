@@ -5,7 +5,7 @@
 // interconnection of these delay-free parts, and the delays ride along as exterior channels.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <string>
 #include <utility>

@@ -1,5 +1,6 @@
 #include "siso_realization.hpp"
 
+#include <Eigen/Householder>  // single reflections, applied in place
 #include <cmath>
 #include <ctl/core/dense.hpp>
 #include <ctl/core/eigenvalues.hpp>

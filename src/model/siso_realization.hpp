@@ -2,7 +2,7 @@
 // of one SISO channel and the pole-zero-gain form of one state-space channel.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/core/polynomial.hpp>
 
 namespace ctl::detail {

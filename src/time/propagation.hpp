@@ -1,7 +1,7 @@
 // src/time/propagation.hpp — the simulation engine behind step/impulse/initial/lsim (internal).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/core/matrix_exponential.hpp>
 #include <ctl/model/state_space.hpp>
 #include <ctl/time/time_response.hpp>

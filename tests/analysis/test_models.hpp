@@ -1,7 +1,7 @@
 // tests/analysis/test_models.hpp — small builders shared by the analysis tests.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <initializer_list>
 

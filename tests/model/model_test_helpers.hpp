@@ -2,7 +2,7 @@
 // their definitions (independent of the conversions under test), and small constructors.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <complex>
 #include <ctl/model/transfer_function.hpp>

@@ -7,7 +7,7 @@
 // Inf, -Inf and NaN are written as Inf, -Inf, NaN.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <fstream>
 #include <map>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/core/error.hpp>
 #include <ctl/model/state_space.hpp>
 #include <string>

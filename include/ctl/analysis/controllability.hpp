@@ -1,7 +1,7 @@
 // include/ctl/analysis/controllability.hpp — controllability and observability matrices and ranks.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 
 namespace ctl {

@@ -1,7 +1,7 @@
 // include/ctl/analysis/damp.hpp — natural frequencies and damping ratios of the poles, as MATLAB's damp.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <ctl/model/zero_pole_gain.hpp>

@@ -1,7 +1,7 @@
 // include/ctl/analysis/dcgain.hpp — steady-state (DC) gain, as MATLAB's dcgain.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <ctl/model/zero_pole_gain.hpp>

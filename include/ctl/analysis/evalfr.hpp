@@ -1,7 +1,7 @@
 // include/ctl/analysis/evalfr.hpp — the transfer matrix at one complex point, as MATLAB's evalfr.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>

@@ -2,7 +2,7 @@
 // orthogonal reductions behind minreal and the controllability/observability ranks.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <vector>
 
 namespace ctl {

@@ -1,7 +1,7 @@
 // include/ctl/analysis/zero.hpp — zeros of LTI models, as MATLAB's zero (tzero).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <ctl/model/zero_pole_gain.hpp>

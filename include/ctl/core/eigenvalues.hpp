@@ -2,7 +2,7 @@
 // pencil, through LAPACK (dgeev with balancing, dggev), the way MATLAB's eig computes them.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace ctl {
 

@@ -1,7 +1,7 @@
 // include/ctl/core/lyapunov.hpp — Lyapunov equations, the building block of Gramians and H2 norms.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace ctl {
 

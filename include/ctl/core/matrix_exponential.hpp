@@ -2,7 +2,7 @@
 // built on it (zero- and first-order hold), the exact discretization used by time responses and c2d.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace ctl {
 

@@ -2,7 +2,7 @@
 // {1, 2, 3} is s^2 + 2 s + 3.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <initializer_list>
 #include <string>

@@ -1,7 +1,7 @@
 // include/ctl/freq/decibel.hpp — conversions between magnitudes and decibels (20 log10).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 
 namespace ctl {

@@ -2,7 +2,7 @@
 // A p × m × N response (outputs × inputs × frequencies, as MATLAB's arrays) is stored as N matrices.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <vector>

@@ -1,7 +1,7 @@
 // include/ctl/freq/frequency_grid.hpp — the automatic frequency vector of bode, nyquist, sigma, ...
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 
 namespace ctl {

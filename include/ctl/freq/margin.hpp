@@ -1,7 +1,7 @@
 // include/ctl/freq/margin.hpp — gain, phase and delay margins of a SISO loop L (negative unity feedback).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 
 namespace ctl {

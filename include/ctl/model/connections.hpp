@@ -6,7 +6,7 @@
 // Polynomials are in descending powers, as everywhere in ctl.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <ctl/model/zero_pole_gain.hpp>

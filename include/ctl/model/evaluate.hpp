@@ -2,7 +2,7 @@
 // delays included exactly. The building block of evalfr, freqresp, bode, nyquist and margins.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <ctl/model/state_space.hpp>
 #include <vector>

@@ -10,7 +10,7 @@
 // Polynomials are in descending powers, as everywhere in ctl.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>

@@ -2,7 +2,7 @@
 // DESCENDING powers.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <ctl/model/transfer_function.hpp>
 #include <ctl/model/zero_pole_gain.hpp>

@@ -4,7 +4,7 @@
 // with optional transport delays on inputs and outputs and internal delays (see InternalDelay).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/sample_time.hpp>
 
 namespace ctl {

@@ -5,7 +5,7 @@
 // Coefficients are stored as given (not normalized to a monic denominator), as MATLAB's tf.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/core/polynomial.hpp>
 #include <ctl/model/sample_time.hpp>
 #include <initializer_list>

@@ -3,7 +3,7 @@
 // (in z for discrete models). Delays as in transfer_function.hpp: input (m), output (p), io (p × m).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/sample_time.hpp>
 #include <vector>
 

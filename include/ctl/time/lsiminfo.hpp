@@ -1,7 +1,7 @@
 // include/ctl/time/lsiminfo.hpp — characteristics of a general response, as MATLAB's lsiminfo.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <limits>
 
 namespace ctl {

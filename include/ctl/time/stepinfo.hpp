@@ -9,7 +9,7 @@
 //   Peak, PeakTime   max |y(t)| and where it occurs
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <limits>
 #include <vector>

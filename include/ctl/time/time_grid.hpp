@@ -1,7 +1,7 @@
 // include/ctl/time/time_grid.hpp — the automatic time grid of step, impulse and initial.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <limits>
 

@@ -15,7 +15,7 @@
 // samples; otherwise second-order accurate in the step.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <ctl/model/state_space.hpp>
 #include <vector>
 
