@@ -9,9 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, with base_dir at the source tree: paths are hashed relative to it, so a fresh clone at another
+# path (as CI makes) reuses the objects of earlier builds. The working directory is left out of the hash;
+# it only names where debug line tables point.
 find_program(CTL_CCACHE ccache)
 if(CTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CTL_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      ${CTL_CCACHE})
 endif()
 
 option(CTL_BUILD_TESTS "Build the unit and script tests" ON)

@@ -5,6 +5,11 @@ include(GoogleTest)
 # at -O1 rather than Release's -O3 saves minutes of CI build time.
 add_compile_options(-O1)
 
+# Only reference.cpp carries the absolute path of the data: the other test sources then compile to the
+# same objects in any clone, so ccache (with base_dir set, see CMakeLists.txt) serves them.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/support/reference.cpp PROPERTIES
+  COMPILE_DEFINITIONS CTL_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+
 # One test program per area: tests/AREA/*.cpp -> test_AREA, linked against that area's library.
 # Tests find committed reference data through CTL_REFERENCE_DIR.
 function(ctl_add_area_tests area)
@@ -15,8 +20,6 @@ function(ctl_add_area_tests area)
   add_executable(test_${area} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/reference.cpp)
   target_link_libraries(test_${area} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_${area} PRIVATE
-    CTL_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
   gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "support/reference.hpp"
+
 namespace ctl::lang::format {
 namespace {
 
@@ -28,7 +30,7 @@ std::vector<double> numbers(const std::string& text) {
 }
 
 std::vector<DisplayCase> load_cases() {
-  std::ifstream file(std::string(CTL_REFERENCE_DIR) + "/lang/format_display.txt");
+  std::ifstream file(ctl::test::reference_path("lang/format_display.txt"));
   std::vector<DisplayCase> cases;
   std::string line;
   std::string* block = nullptr;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "support/reference.hpp"
+
 namespace ctl::lang::format {
 namespace {
 
@@ -29,7 +31,7 @@ std::vector<double> numbers(const std::string& text) {
 }
 
 std::vector<Num2strCase> load_cases() {
-  std::ifstream file(std::string(CTL_REFERENCE_DIR) + "/lang/format_num2str.txt");
+  std::ifstream file(ctl::test::reference_path("lang/format_num2str.txt"));
   std::vector<Num2strCase> cases;
   std::string line;
   std::vector<std::string>* rows = nullptr;

@@ -16,8 +16,12 @@ double parse_number(const std::string& token) {
 
 }  // namespace
 
+std::string reference_path(const std::string& relative_path) {
+  return std::string(CTL_REFERENCE_DIR) + "/" + relative_path;
+}
+
 Reference::Reference(const std::string& relative_path) {
-  const std::string path = std::string(CTL_REFERENCE_DIR) + "/" + relative_path;
+  const std::string path = reference_path(relative_path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error("reference file not found: " + path);
   std::string name, kind;

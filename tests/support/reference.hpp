@@ -15,6 +15,9 @@
 
 namespace ctl::test {
 
+/// CTL_REFERENCE_DIR/<relative_path>: the committed file, e.g. "lang/format_display.txt".
+std::string reference_path(const std::string& relative_path);
+
 class Reference {
  public:
   /// Loads CTL_REFERENCE_DIR/<relative_path>, e.g. "model/conversions.txt".
