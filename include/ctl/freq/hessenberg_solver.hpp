@@ -2,7 +2,7 @@
 // Hessenberg, the inner step of every frequency response: O(n²) per shift instead of O(n³).
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
 
