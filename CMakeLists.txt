@@ -32,9 +32,10 @@ if(CTL_SANITIZE)
                       -fsanitize-recover=pointer-overflow)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(CTL_BUILD_FUZZ)
-  # Coverage and AddressSanitizer for every library; fuzz/ links the libFuzzer driver (clang only).
-  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+if(CTL_BUILD_FUZZ AND NOT CTL_SANITIZE)
+  # AddressSanitizer for every library; lang/ adds the fuzzer's coverage instrumentation to the
+  # interpreter (what the fuzzer explores) and fuzz/ links the libFuzzer driver (clang only).
+  add_compile_options(-fsanitize=address -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

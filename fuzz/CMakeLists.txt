@@ -1,5 +1,5 @@
-# libFuzzer target over the script language (configure with clang and -DCTL_BUILD_FUZZ=ON; the top
-# CMakeLists then instruments every library with -fsanitize=fuzzer-no-link,address).
+# libFuzzer target over the script language (configure with clang and -DCTL_BUILD_FUZZ=ON; every
+# library is then built with AddressSanitizer, and ctl_lang with the fuzzer's coverage instrumentation).
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCTL_BUILD_FUZZ=ON -DCTL_BUILD_TESTS=OFF
 #   cmake --build build-fuzz --target fuzz_interpreter
 #   build-fuzz/fuzz/fuzz_interpreter -max_total_time=60 build-fuzz/corpus fuzz/corpus

@@ -9,6 +9,11 @@ add_library(ctl_lang STATIC ${ctl_lang_sources})
 # Headers are included as <lang/...> from the repository root.
 target_include_directories(ctl_lang PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ctl_lang PUBLIC ctl::ctl)
+if(CTL_BUILD_FUZZ)
+  # Coverage feedback for libFuzzer from the lexer, parser and evaluator only: instrumenting libctl
+  # too would double its sanitizer build time for paths the fuzzer cannot steer.
+  target_compile_options(ctl_lang PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # Line editing for the interactive session: libedit (BSD licence; never GNU readline).
 find_path(CTL_LIBEDIT_INCLUDE histedit.h)

@@ -2,8 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Test code needs little optimization (the work is done in libctl, built as configured); compiling it
-# at -O1 rather than Release's -O3 saves minutes of CI build time.
-add_compile_options(-O1)
+# at -O1 rather than Release's -O3 saves minutes of CI build time. Other configurations (the -O0
+# sanitizer build) keep their own level.
+add_compile_options($<$<CONFIG:Release>:-O1>)
 
 # Only reference.cpp carries the absolute path of the data: the other test sources then compile to the
 # same objects in any clone, so ccache (with base_dir set, see CMakeLists.txt) serves them.
