@@ -213,7 +213,11 @@ Values Interpreter::eval_index(const Expr& e, int nargout) {
       next = 1;
     }
     int call_nargout = next == acc.size() ? nargout : 1;
-    Values r = call_named(e.text, args, call_nargout, &e);
+    Values r;
+    {
+      const CallArgumentsScope scope(call_arguments_, {next == 1 ? &acc[0].args : nullptr, args.size()});
+      r = call_named(e.text, args, call_nargout, &e);
+    }
     if (next == acc.size()) return r;
     if (r.empty()) throw ctl::InputError("indexing undefined value");
     return apply_accessors(std::move(r[0]), acc, next, nargout, e.text);

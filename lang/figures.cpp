@@ -196,6 +196,11 @@ std::vector<plot::Axes*> new_subplots(Context& context, int rows, int cols) {
   return cells;
 }
 
+std::string system_label(const Context& context, std::size_t index, std::size_t n) {
+  std::string name = context.argument_name(index);
+  return name.empty() ? "sys" + std::to_string(n) : name;
+}
+
 plot::Series& add_series(Context& context, plot::Series series) {
   return plot::add_series(current_axes(context), std::move(series));
 }

@@ -108,6 +108,9 @@ bool is_fresh(const plot::Axes& axes);
 /// empty rows × cols grid. Returns the cells in order (index 1 first); the pointers stay valid
 /// until the next call that changes the figure. The first cell becomes the current axes.
 std::vector<plot::Axes*> new_subplots(Context& context, int rows, int cols);
+/// The legend entry of the n-th model (1-based) of a plotting call such as bode(G1, G2), found as
+/// argument `index`: the variable's name as MATLAB shows it, or "sys<n>" for an expression.
+std::string system_label(const Context& context, std::size_t index, std::size_t n);
 /// Appends a series to the current axes (as plot::add_series) and marks the figure as drawn on.
 plot::Series& add_series(Context& context, plot::Series series);
 /// hold state of the current axes.

@@ -583,7 +583,19 @@ Values Interpreter::call_anonymous(const AnonymousFunction& f, std::span<const V
   return r;
 }
 
+std::string Interpreter::argument_name(std::size_t index) const {
+  const CallArguments& call = call_arguments_;
+  if (!call.expressions || call.expressions->size() != call.values || index >= call.values) return {};
+  const Expr& e = *(*call.expressions)[index];
+  const bool plain = e.kind == Expr::Identifier || (e.kind == Expr::Index && e.accessors.empty());
+  if (!plain || e.slot < 0 || static_cast<std::size_t>(e.slot) >= frame_->defined.size() || !frame_->defined[e.slot])
+    return {};
+  return e.text;
+}
+
 Values Interpreter::call(const Value& function, std::span<const Value> args, int nargout) {
+  // A function called from a builtin has no argument expressions of its own.
+  const CallArgumentsScope scope(call_arguments_, {});
   if (function.is_function()) {
     const FunctionHandle& h = function.function_handle();
     if (h.anonymous) return call_anonymous(*h.anonymous, args, nargout);

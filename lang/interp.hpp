@@ -63,6 +63,7 @@ class Interpreter final : public Context {
   void warning(std::string_view message) override;
   void display(std::string_view name, const Value& value) override;
   const std::string& figure_directory() const override { return figure_directory_; }
+  std::string argument_name(std::size_t index) const override;
   bool json_output() const override { return json_; }
 
   // For the language builtins (core.cpp): the current workspace.
@@ -143,6 +144,20 @@ class Interpreter final : public Context {
   void assign_path(Value& target, const std::vector<Accessor>& accessors, std::size_t k, Value rhs,
                    const std::string& name);
 
+  // The argument expressions of the call being made (for argument_name), with the number of values
+  // they evaluated to: names are given only when each expression gave one value.
+  struct CallArguments {
+    const std::vector<ExprPtr>* expressions = nullptr;
+    std::size_t values = 0;
+  };
+  // Sets call_arguments_ for one call and restores the caller's on the way out (also by exception).
+  struct CallArgumentsScope {
+    CallArguments& slot;
+    CallArguments saved;
+    CallArgumentsScope(CallArguments& s, CallArguments now) : slot(s), saved(s) { slot = now; }
+    ~CallArgumentsScope() { slot = saved; }
+  };
+
   struct EndContext {
     const Value* value;
     int position;
@@ -160,6 +175,7 @@ class Interpreter final : public Context {
   Frame* frame_ = &base_frame_;
   int depth_ = 0;
   std::vector<EndContext> end_stack_;
+  CallArguments call_arguments_;
   std::unordered_map<std::string, std::shared_ptr<UserFunction>> functions_;
   std::unordered_map<std::string, Value> globals_;
   std::unordered_map<const UserFunction*, std::unordered_map<std::string, Value>> persistents_;

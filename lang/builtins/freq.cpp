@@ -87,17 +87,20 @@ SigmaResponse sigma_of(const Subject& s, const VectorXd& w) {
 
 struct FrequencyArguments {
   std::vector<Subject> systems;
+  std::vector<std::string> names;  // legend entries: the variables' names, as MATLAB shows them
   std::vector<std::optional<plot::LineSpec>> specs;
   std::optional<VectorXd> w;                      // explicit frequencies
   std::optional<std::pair<double, double>> range;  // {wmin, wmax}
 };
 
-FrequencyArguments read_arguments(std::span<const Value> args, const char* name) {
+FrequencyArguments read_arguments(const Context& context, std::span<const Value> args, const char* name) {
   FrequencyArguments out;
-  for (const Value& a : args) {
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const Value& a = args[k];
     if (a.is_model()) {
       if (out.w || out.range) fail(name, "the frequencies must come after the models");
       out.systems.push_back(subject_of(a.model_data(), name));
+      out.names.push_back(system_label(context, k, out.systems.size()));
       out.specs.emplace_back();
       continue;
     }
@@ -168,7 +171,7 @@ std::vector<double> channel(const std::vector<MatrixXd>& pages, Index i, Index j
 }
 
 std::string series_name(const FrequencyArguments& a, std::size_t s, Index i, Index j, const Subject& sys) {
-  std::string name = a.systems.size() > 1 ? "sys" + std::to_string(s + 1) : "";
+  std::string name = a.systems.size() > 1 ? a.names[s] : "";
   if (sys.inputs() * sys.outputs() > 1)
     name += (name.empty() ? "" : " ") + std::string("In(") + std::to_string(j + 1) + ")→Out(" + std::to_string(i + 1) + ")";
   return name;
@@ -244,7 +247,7 @@ void draw_bode(const BodeGrid& grid, const FrequencyArguments& a, const VectorXd
     for (Index i = 0; i < sys.outputs(); ++i)
       for (Index j = 0; j < sys.inputs(); ++j) {
         // Every cell adds the systems in the same order, so a system has one colour throughout.
-        const std::string name = several && i == 0 && j == 0 ? "sys" + std::to_string(s + 1) : "";
+        const std::string name = several && i == 0 && j == 0 ? a.names[s] : "";
         plot::Series& m = plot::add_series(grid.magnitude(i, j), plot::line(as_std(w), channel(r.magnitude, i, j, true), name));
         if (a.specs[s]) plot::apply_line_spec(*a.specs[s], m);
         if (grid.with_phase) {
@@ -270,7 +273,7 @@ void draw_bode(const BodeGrid& grid, const FrequencyArguments& a, const VectorXd
 }
 
 Values bode_builtin(Context& context, std::span<const Value> args, int nargout, const char* name, bool nichols_chart) {
-  const FrequencyArguments a = read_arguments(args, name);
+  const FrequencyArguments a = read_arguments(context, args, name);
   const VectorXd w = frequencies(a);
   if (nargout > 0) {
     if (a.systems.size() != 1) fail(name, "returns the response of one model only");
@@ -348,7 +351,7 @@ VectorXd nyquist_drawing_grid(const Subject& sys, const VectorXd& w) {
 }
 
 Values nyquist_builtin(Context& context, std::span<const Value> args, int nargout) {
-  const FrequencyArguments a = read_arguments(args, "nyquist");
+  const FrequencyArguments a = read_arguments(context, args, "nyquist");
   const VectorXd w = frequencies(a);
   if (nargout > 0) {
     if (a.systems.size() != 1) fail("nyquist", "returns the response of one model only");
@@ -396,7 +399,7 @@ Values nyquist_builtin(Context& context, std::span<const Value> args, int nargou
 }
 
 Values sigma_builtin(Context& context, std::span<const Value> args, int nargout) {
-  const FrequencyArguments a = read_arguments(args, "sigma");
+  const FrequencyArguments a = read_arguments(context, args, "sigma");
   const VectorXd w = frequencies(a);
   if (nargout > 0) {
     if (a.systems.size() != 1) fail("sigma", "returns the response of one model only");
@@ -411,7 +414,7 @@ Values sigma_builtin(Context& context, std::span<const Value> args, int nargout)
       std::vector<double> y;
       for (Index n = 0; n < r.sv.cols(); ++n) y.push_back(mag2db(r.sv(k, n)));
       plot::Series& series = plot::add_series(
-          axes, plot::line(as_std(w), y, a.systems.size() > 1 && k == 0 ? "sys" + std::to_string(s + 1) : ""));
+          axes, plot::line(as_std(w), y, a.systems.size() > 1 && k == 0 ? a.names[s] : ""));
       if (a.specs[s]) plot::apply_line_spec(*a.specs[s], series);
       // All singular values of one system share its colour, as MATLAB draws them.
       if (k > 0 && !series.color) series.color = plot::series_color(axes, first);
@@ -546,7 +549,7 @@ void register_freq_builtins(Registry& r) {
   r.add("bodemag",
         "Bode magnitude diagram.\nbodemag(sys), bodemag(sys, w), bodemag(sys1, sys2, ...); [mag, w] = bodemag(sys)\nExample: bodemag(tf(1, [1 0.4 1]))",
         [](Context& c, std::span<const Value> args, int nargout) -> Values {
-          const FrequencyArguments a = read_arguments(args, "bodemag");
+          const FrequencyArguments a = read_arguments(c, args, "bodemag");
           const VectorXd w = frequencies(a);
           if (nargout > 0) {
             if (a.systems.size() != 1) fail("bodemag", "returns the response of one model only");

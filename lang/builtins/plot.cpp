@@ -174,13 +174,16 @@ void fit_pole_zero_limits(plot::Axes& axes, bool unit_circle) {
 Values pzmap(Context& context, std::span<const Value> args, int nargout) {
   if (args.empty()) fail("pzmap", "not enough input arguments");
   std::vector<Model> models;
+  std::vector<std::string> names;
   std::vector<std::optional<plot::LineSpec>> specs;
-  for (const Value& a : args) {
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    const Value& a = args[k];
     if (auto spec = line_spec_argument(a); spec && !models.empty()) {
       specs.back() = spec;
       continue;
     }
     models.push_back(to_model(a, "pzmap", "each argument"));
+    names.push_back(system_label(context, k, models.size()));
     specs.emplace_back();
   }
   if (nargout > 0) {
@@ -217,6 +220,7 @@ Values pzmap(Context& context, std::span<const Value> args, int nargout) {
     auto [pr, pi] = parts(poles_of(models[k]));
     auto [zr, zi] = parts(zeros_of(models[k]));
     plot::Series poles = plot::markers(pr, pi, plot::Marker::cross);
+    if (models.size() > 1) poles.display_name = names[k];
     poles.marker_size = 9;
     if (specs[k]) plot::apply_line_spec(*specs[k], poles);
     poles.line_style = plot::LineStyle::none;
@@ -227,6 +231,7 @@ Values pzmap(Context& context, std::span<const Value> args, int nargout) {
     zeros.in_legend = false;  // legend('G1', 'G2') names systems, as in MATLAB
     plot::add_series(axes, std::move(zeros));
   }
+  if (models.size() > 1) axes.legend.visible = true;
   fit_pole_zero_limits(axes, any_discrete);
   return {};
 }

@@ -46,6 +46,11 @@ class Context {
   /// (or as one JSON line under --json).
   virtual void display(std::string_view name, const Value& value) = 0;
 
+  /// The name of the variable passed as argument `index` (0-based) of the builtin being called, as
+  /// MATLAB's inputname: "G1" for bode(G1, G2). Empty when that argument was an expression, or when
+  /// the builtin was reached through feval or a handle.
+  virtual std::string argument_name(std::size_t index) const { return {}; }
+
   /// Where figures are written (`ctl --figures DIR`; "." by default).
   virtual const std::string& figure_directory() const = 0;
   /// True under `ctl --json`.

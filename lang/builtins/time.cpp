@@ -26,18 +26,20 @@ using Eigen::VectorXd;
 // The arguments of step(sys1, 'r', sys2, ..., t): models with optional line specs, then the time.
 struct ResponseArguments {
   std::vector<StateSpace> systems;
+  std::vector<std::string> names;  // legend entries: the variables' names, as MATLAB shows them
   std::vector<std::optional<plot::LineSpec>> specs;
   std::optional<double> final_time;
   std::optional<VectorXd> t;
 };
 
-ResponseArguments read_response_arguments(std::span<const Value> args, const char* name, std::size_t leading = 0) {
+ResponseArguments read_response_arguments(const Context& context, std::span<const Value> args, const char* name) {
   ResponseArguments out;
   for (std::size_t k = 0; k < args.size(); ++k) {
     const Value& a = args[k];
     if (a.is_model()) {
       if (out.final_time || out.t) fail(name, "the time argument must come after the models");
       out.systems.push_back(proper_state_space(a.model_data(), name));
+      out.names.push_back(system_label(context, k, out.systems.size()));
       out.specs.emplace_back();
       continue;
     }
@@ -79,9 +81,11 @@ void staircase(const VectorXd& t, const VectorXd& y, std::vector<double>& xs, st
   }
 }
 
-// Draws responses[s].y[j](:, i) of every system s in the p × m grid of axes (one axes for SISO).
-void draw_responses(Context& context, const std::vector<StateSpace>& systems, const std::vector<TimeResponse>& responses,
-                    const std::vector<std::optional<plot::LineSpec>>& specs, const std::string& title) {
+// Draws responses[s].y[j](:, i) of every system s in the p × m grid of axes (one axes for SISO);
+// several systems get a legend of their names.
+void draw_responses(Context& context, const std::vector<StateSpace>& systems, const std::vector<std::string>& names,
+                    const std::vector<TimeResponse>& responses, const std::vector<std::optional<plot::LineSpec>>& specs,
+                    const std::string& title) {
   Index p = 0, m = 0;
   for (const auto& r : responses) {
     m = std::max<Index>(m, static_cast<Index>(r.y.size()));
@@ -112,7 +116,7 @@ void draw_responses(Context& context, const std::vector<StateSpace>& systems, co
         std::vector<double> xs, ys;
         if (systems[s].is_discrete()) staircase(r.t, y, xs, ys);
         else xs = as_std(r.t), ys = as_std(y);
-        plot::Series& series = plot::add_series(axes, plot::line(xs, ys, several ? "sys" + std::to_string(s + 1) : ""));
+        plot::Series& series = plot::add_series(axes, plot::line(xs, ys, several ? names[s] : ""));
         if (specs[s]) plot::apply_line_spec(*specs[s], series);
       }
       axes.legend.visible = several && i == 0 && j == 0;
@@ -124,7 +128,7 @@ enum class Kind { step, impulse };
 Values step_or_impulse(Context& context, std::span<const Value> args, int nargout, Kind kind) {
   const char* name = kind == Kind::step ? "step" : "impulse";
   if (nargout > 3) fail(name, "function called with too many outputs");
-  ResponseArguments a = read_response_arguments(args, name);
+  ResponseArguments a = read_response_arguments(context, args, name);
   auto respond = [&](const StateSpace& sys, bool states, double common_final) -> TimeResponse {
     if (a.t) return kind == Kind::step ? ctl::step(sys, *a.t, states) : ctl::impulse(sys, *a.t, states);
     const double final_time = a.final_time ? *a.final_time : common_final;
@@ -141,7 +145,7 @@ Values step_or_impulse(Context& context, std::span<const Value> args, int nargou
   }
   std::vector<TimeResponse> responses;
   for (const auto& sys : a.systems) responses.push_back(respond(sys, false, common_final));
-  draw_responses(context, a.systems, responses, a.specs, kind == Kind::step ? "Step Response" : "Impulse Response");
+  draw_responses(context, a.systems, a.names, responses, a.specs, kind == Kind::step ? "Step Response" : "Impulse Response");
   return {};
 }
 
@@ -168,7 +172,7 @@ Values initial_builtin(Context& context, std::span<const Value> args, int nargou
     if (states) out.push_back(Value::matrix(r.x[0]));
     return out;
   }
-  draw_responses(context, {sys}, {r}, {std::nullopt}, "Response to Initial Conditions");
+  draw_responses(context, {sys}, {""}, {r}, {std::nullopt}, "Response to Initial Conditions");
   return {};
 }
 
@@ -176,11 +180,13 @@ Values lsim_builtin(Context& context, std::span<const Value> args, int nargout) 
   if (nargout > 3) fail("lsim", "function called with too many outputs");
   // lsim(sys1, 'r', sys2, ..., u, t, x0, method): the leading models, each with an optional line spec.
   std::vector<StateSpace> systems;
+  std::vector<std::string> names;
   std::vector<std::optional<plot::LineSpec>> specs;
   std::size_t first = 0;
   for (; first < args.size(); ++first) {
     if (args[first].is_model()) {
       systems.push_back(proper_state_space(args[first].model_data(), "lsim"));
+      names.push_back(system_label(context, first, systems.size()));
       specs.emplace_back();
     } else if (auto spec = line_spec_argument(args[first]); spec && !systems.empty()) {
       specs.back() = spec;
@@ -225,7 +231,7 @@ Values lsim_builtin(Context& context, std::span<const Value> args, int nargout) 
   }
   std::vector<TimeResponse> responses;
   for (const StateSpace& each : systems) responses.push_back(ctl::lsim(each, u, t, x0, hold, false));
-  draw_responses(context, systems, responses, specs, "Linear Simulation Results");
+  draw_responses(context, systems, names, responses, specs, "Linear Simulation Results");
   // The input in grey behind the responses, as MATLAB shows it (single-axes plots only). It has its
   // own colour, so putting it first leaves the responses' palette colours unchanged.
   bool single_axes = true;
