@@ -359,25 +359,33 @@ Values nyquist_builtin(Context& context, std::span<const Value> args, int nargou
     const NyquistResponse r = nyquist_of(sys, w);
     return {stack(r.real, sys.outputs(), sys.inputs()), stack(r.imag, sys.outputs(), sys.inputs()), Value::column(w)};
   }
-  plot::Axes& axes = new_plot(context);
-  if (is_fresh(axes)) {
-    axes.title = "Nyquist Diagram";
-    axes.x.label = "Real Axis";
-    axes.y.label = "Imaginary Axis";
-    axes.grid = true;
-  }
-  bool named = false;
+  // A MIMO model is drawn as MATLAB does, a grid of one axes per channel (outputs × inputs); every
+  // system adds its curves to the same cells in the same order, so it keeps one colour throughout.
+  const auto [p, m] = grid_size(a);
+  std::vector<plot::Axes*> cells;
+  if (p * m == 1) cells.push_back(&new_plot(context));
+  else cells = new_subplots(context, static_cast<int>(p), static_cast<int>(m));
+  for (Index i = 0; i < p; ++i)
+    for (Index j = 0; j < m; ++j) {
+      plot::Axes& axes = *cells[static_cast<std::size_t>(i * m + j)];
+      if (!is_fresh(axes)) continue;
+      axes.title = i == 0 && j == 0 ? "Nyquist Diagram" : "";
+      if (m > 1 && i == 0) axes.title += std::string(j == 0 ? "\n" : "") + "From: In(" + std::to_string(j + 1) + ")";
+      axes.x.label = i + 1 == p ? "Real Axis" : "";
+      axes.y.label = p * m == 1 ? "Imaginary Axis" : (j == 0 ? "To: Out(" + std::to_string(i + 1) + ")" : "");
+      axes.grid = true;
+    }
+  const bool several = a.systems.size() > 1;
   for (std::size_t s = 0; s < a.systems.size(); ++s) {
     const Subject& sys = a.systems[s];
     const VectorXd drawn = a.w ? w : nyquist_drawing_grid(sys, w);
     const NyquistResponse r = nyquist_of(sys, drawn);
     for (Index i = 0; i < sys.outputs(); ++i)
       for (Index j = 0; j < sys.inputs(); ++j) {
-        const std::string label = series_name(a, s, i, j, sys);
-        named = named || !label.empty();
+        plot::Axes& axes = *cells[static_cast<std::size_t>(i * m + j)];
         std::vector<double> re = channel(r.real, i, j, false), im = channel(r.imag, i, j, false);
         const std::size_t index = axes.series.size();
-        plot::Series& pos = plot::add_series(axes, plot::line(re, im, label));
+        plot::Series& pos = plot::add_series(axes, plot::line(re, im, several ? a.names[s] : ""));
         if (a.specs[s]) plot::apply_line_spec(*a.specs[s], pos);
         pos.arrows = 2;
         // The negative frequencies mirror the curve: from -∞ up to 0, so the reversed conjugate.
@@ -391,10 +399,12 @@ Values nyquist_builtin(Context& context, std::span<const Value> args, int nargou
         plot::add_series(axes, std::move(neg_series));
       }
   }
-  plot::Series& critical = plot::add_series(axes, plot::markers({-1}, {0}, plot::Marker::plus));
-  critical.color = plot::colors::critical;
-  critical.in_legend = false;
-  axes.legend.visible = named;
+  for (plot::Axes* axes : cells) {
+    plot::Series& critical = plot::add_series(*axes, plot::markers({-1}, {0}, plot::Marker::plus));
+    critical.color = plot::colors::critical;
+    critical.in_legend = false;
+  }
+  cells[0]->legend.visible = several;
   return {};
 }
 

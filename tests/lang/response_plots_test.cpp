@@ -157,6 +157,27 @@ TEST_F(ResponsePlots, NyquistHasTheCriticalPointAndArrows) {
   EXPECT_GE(doc.count("polyline"), 2u);
 }
 
+TEST_F(ResponsePlots, NyquistOfAMimoModelIsAGridWithTheCriticalPointInEachCell) {
+  // 2 outputs × 3 inputs: six axes, each with its channel's two branches and the -1 point.
+  const ctl::StateSpace sys(Eigen::MatrixXd::Identity(2, 2) * -1.0, Eigen::MatrixXd::Ones(2, 3),
+                            Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Zero(2, 3));
+  call("nyquist", {Value::model(sys)});
+  ASSERT_EQ(figure().axes.size(), 6u);
+  for (const auto& axes : figure().axes) {
+    int curves = 0, critical = 0;
+    for (const auto& s : axes.series) {
+      if (s.marker == ctl::plot::Marker::plus && s.x == std::vector<double>{-1.0}) ++critical;
+      else ++curves;
+    }
+    EXPECT_EQ(curves, 2);
+    EXPECT_EQ(critical, 1);
+  }
+  XmlDocument doc = written();
+  EXPECT_EQ(axes_count(doc), 6u);
+  EXPECT_TRUE(has_text(doc, "From: In(3)"));
+  EXPECT_TRUE(has_text(doc, "To: Out(2)"));
+}
+
 TEST_F(ResponsePlots, MarginMarksTheMarginsInTheTitleAndOnTheCurves) {
   call("margin", {tf({24}, {1, 6, 11, 6})});
   XmlDocument doc = written();
