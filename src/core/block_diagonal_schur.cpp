@@ -50,9 +50,8 @@ double largest(const Vector& v) {
 
 // sqrt(‖W‖₁ ‖W‖∞ ‖W⁻¹‖₁ ‖W⁻¹‖∞), an upper bound on κ₂(W) since ‖M‖₂² <= ‖M‖₁ ‖M‖∞.
 double condition_bound(const MatrixXd& w, const MatrixXd& w_inverse) {
-  const MatrixXd aw = w.cwiseAbs(), ai = w_inverse.cwiseAbs();
-  return std::sqrt(aw.colwise().sum().maxCoeff() * aw.rowwise().sum().maxCoeff() * ai.colwise().sum().maxCoeff() *
-                   ai.rowwise().sum().maxCoeff());
+  return std::sqrt(w.cwiseAbs().colwise().sum().maxCoeff() * w.cwiseAbs().rowwise().sum().maxCoeff() *
+                   w_inverse.cwiseAbs().colwise().sum().maxCoeff() * w_inverse.cwiseAbs().rowwise().sum().maxCoeff());
 }
 
 // The reduction of T to block diagonal form, T ← W⁻¹ Uᵀ A U W. Clusters [l11, l22) are finished from
@@ -96,12 +95,9 @@ class Reduction {
 
   BlockDiagonalSchur result() {
     BlockDiagonalSchur r;
-    r.t = MatrixXd::Zero(n_, n_);
-    Index at = 0;
-    for (Index size : sizes_) {
-      r.t.block(at, at, size, size) = t_.block(at, at, size, size);
-      at += size;
-    }
+    // T is block diagonal already: every split zeroed its T12, the swaps keep zeros below the
+    // diagonal blocks and touch no rows of finished clusters.
+    r.t = std::move(t_);
     // Both are bounds on the same κ₂(W); the swaps after the last split change the 1- and ∞-norms
     // but not κ₂.
     r.condition = std::min(committed_condition_, condition_bound(w_, wi_));
