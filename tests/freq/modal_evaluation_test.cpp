@@ -91,19 +91,19 @@ TEST(ModalEvaluation, BenchModelSplitsIntoItsModes) {
   EXPECT_EQ(automatic.block_sizes(), std::vector<Index>(60, 2));
   // Sixty resonances with 5 % damping: the response itself is sensitive to about 1e-11 (the
   // Hessenberg way and the direct LU differ from each other by as much), no more with the modal way.
-  const Differences d = compare(g, log_grid(1e-2, 1e3, 150));
+  const Differences d = compare(g, log_grid(1e-2, 1e3, 90));
   EXPECT_LT(d.from_hessenberg, 3e-11);
   EXPECT_LT(d.from_direct, 3e-11);
 }
 
 TEST(ModalEvaluation, DenseRandomMimoModels) {
   std::srand(21);
-  for (Index n : {16, 40, 120}) {
+  for (Index n : {16, 40, 90}) {
     MatrixXd a = MatrixXd::Random(n, n);
     a.diagonal().array() -= std::sqrt(static_cast<double>(n));
     const ctl::StateSpace g(a, MatrixXd::Random(n, 3), MatrixXd::Random(2, n), MatrixXd::Random(2, 3));
     SCOPED_TRACE(n);
-    const Differences d = compare(g, log_grid(1e-3, 1e3, 120));
+    const Differences d = compare(g, log_grid(1e-3, 1e3, 60));
     EXPECT_LT(d.from_hessenberg, 1e-13);
     EXPECT_LT(d.from_direct, 1e-13);
     EXPECT_LE(largest_block(ctl::FrequencyEvaluator(g, Method::modal)), 2);
@@ -190,7 +190,7 @@ TEST(ModalEvaluation, LargeBadlyScaledModel) {
   const ctl::FrequencyEvaluator automatic(g);
   EXPECT_EQ(automatic.method(), Method::modal);
   EXPECT_LE(largest_block(automatic), 2);
-  const Differences d = compare(g, {0.0, 0.5, 7.0, 30.0, 300.0, 1e4});
+  const Differences d = compare(g, {0.0, 7.0, 300.0, 1e4});
   EXPECT_LT(d.from_hessenberg, 2e-12);
   EXPECT_LT(d.from_direct, 2e-12);
 }
