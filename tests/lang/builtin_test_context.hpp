@@ -1,15 +1,28 @@
 // A minimal interpreter Context for tests that call builtins straight through a Registry: output and
 // warnings are kept in strings, figures go to the given directory, calls of function values return nothing.
+// Also the scratch folder those tests write figures into.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <lang/builtins/registry.hpp>
+#include <unistd.h>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <string>
 
 namespace ctl::lang::testing {
+
+/// An empty scratch folder for the figures of the running test: <tmp>/<prefix>_<pid>_<test name>.
+inline std::filesystem::path fresh_test_directory(const std::string& prefix) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+      (prefix + "_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 class BuiltinTestContext : public Context {
  public:

@@ -20,10 +20,7 @@ namespace {
 class Figures : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctl_figures_test_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ctl::lang::testing::fresh_test_directory("ctl_figures_test");
     context_ = std::make_unique<BuiltinTestContext>(dir_.string());
   }
   void TearDown() override {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "lang/builtin_test_context.hpp"
 #include "plot/xml_check.hpp"
 
 namespace {
@@ -22,10 +23,7 @@ using ctl::plot::testing::XmlDocument;
 class LegendNames : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctl_legend_names_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = ctl::lang::testing::fresh_test_directory("ctl_legend_names");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
