@@ -10,8 +10,9 @@
 namespace ctl {
 
 /// H(jω_k) for continuous models, H(e^{jω_k Ts}) for discrete ones (Ts = -1 taken as 1), delays
-/// included exactly: result[k] is p × m. Entries are Inf at poles on the axis. One Hessenberg reduction
-/// of A (O(n³)), then O(n²) per frequency and input (see FrequencyEvaluator).
+/// included exactly: result[k] is p × m. Entries are Inf at poles on the axis. One O(n³) reduction of A
+/// (block-diagonal modal form from 16 states on, Hessenberg form below), then O(n) per frequency for
+/// separated modes, O(n²) at most (see FrequencyEvaluator).
 /// @param w N frequencies in rad/s, finite
 /// @throws InputError "freqresp: frequencies must be finite (no NaN or Inf)"
 std::vector<Eigen::MatrixXcd> freqresp(const StateSpace& sys, const Eigen::Ref<const Eigen::VectorXd>& w);
