@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <ctl/core/error.hpp>
+#include <ctl/core/real_schur.hpp>
 #include <limits>
 #include <string>
 #include <vector>
 
 extern "C" {
-void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, const double*), const int* n, double* a,
-            const int* lda, int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
-            const int* lwork, int* bwork, int* info);
 void dtrexc_(const char* compq, const int* n, double* t, const int* ldt, double* q, const int* ldq, int* ifst,
              int* ilst, double* work, int* info);
 }
@@ -22,25 +20,6 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::RowVectorXd;
 using Eigen::VectorXd;
-
-// A = U T Uᵀ, T in real Schur form with exact zeros below its diagonal blocks.
-void real_schur(const Eigen::Ref<const MatrixXd>& a, MatrixXd& t, MatrixXd& u) {
-  const int n = static_cast<int>(a.rows());
-  t = a;
-  u.resize(n, n);
-  std::vector<double> wr(n), wi(n);
-  int sdim = 0, info = 0, lwork = -1;
-  double query = 0;
-  dgees_("V", "N", nullptr, &n, t.data(), &n, &sdim, wr.data(), wi.data(), u.data(), &n, &query, &lwork, nullptr,
-         &info);
-  std::vector<double> work(static_cast<std::size_t>(std::max(static_cast<int>(query), 3 * n)));
-  lwork = static_cast<int>(work.size());
-  dgees_("V", "N", nullptr, &n, t.data(), &n, &sdim, wr.data(), wi.data(), u.data(), &n, work.data(), &lwork,
-         nullptr, &info);
-  if (info != 0) throw NumericError("block_diagonal_schur: the Schur decomposition did not converge");
-  for (int j = 0; j < n; ++j)
-    for (int i = j + 2; i < n; ++i) t(i, j) = 0.0;
-}
 
 // The largest entry of v, 0 when v is empty.
 template <class Vector>
@@ -351,9 +330,9 @@ BlockDiagonalSchur block_diagonal_schur(const Eigen::Ref<const Eigen::MatrixXd>&
   require(a.allFinite(), "block_diagonal_schur", "matrix must be finite (no NaN or Inf)");
   require(max_condition >= 1.0, "block_diagonal_schur", "the condition bound must be >= 1");
   if (a.rows() == 0) return {};
-  MatrixXd t, u;
-  real_schur(a, t, u);
-  Reduction reduction(std::move(t), std::move(u), max_condition);
+  RealSchurForm schur = real_schur(a);
+  if (!schur.converged) throw NumericError("block_diagonal_schur: the Schur decomposition did not converge");
+  Reduction reduction(std::move(schur.t), std::move(schur.u), max_condition);
   reduction.run();
   return reduction.result();
 }

@@ -3,12 +3,16 @@
 #include <ctl/core/dense.hpp>
 
 #include <Eigen/LU>
+#include <ctl/core/error.hpp>
+#include <string>
 #include <Eigen/QR>
 
 namespace ctl {
 
 template <class Scalar>
 LuFactorization<Scalar>::LuFactorization(const Eigen::Ref<const Matrix>& a) {
+  require(a.rows() == a.cols(), "lu",
+          "matrix must be square, not " + std::to_string(a.rows()) + "x" + std::to_string(a.cols()));
   if (a.size() == 0) {
     lu_ = Matrix(a.rows(), a.cols());
     rows_ = Eigen::VectorXi(a.rows());

@@ -4,14 +4,12 @@
 #include <complex>
 #include <ctl/core/dense.hpp>
 #include <ctl/core/error.hpp>
+#include <ctl/core/real_schur.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 extern "C" {
-void dgees_(const char* jobvs, const char* sort, int (*select)(const double*, const double*), const int* n, double* a,
-            const int* lda, int* sdim, double* wr, double* wi, double* vs, const int* ldvs, double* work,
-            const int* lwork, int* bwork, int* info);
 void dtrsyl_(const char* trana, const char* tranb, const int* isgn, const int* m, const int* n, const double* a,
              const int* lda, const double* b, const int* ldb, double* c, const int* ldc, double* scale, int* info);
 }
@@ -47,19 +45,13 @@ Eigen::MatrixXd lyap(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Re
   check_inputs("lyap", a, q);
   const int n = static_cast<int>(a.rows());
   if (n == 0) return Eigen::MatrixXd(0, 0);
-  Eigen::MatrixXd t = a, u(n, n);
-  std::vector<double> wr(n), wi(n);
-  int sdim = 0, info = 0, lwork = -1;
-  double query = 0;
-  dgees_("V", "N", nullptr, &n, t.data(), &n, &sdim, wr.data(), wi.data(), u.data(), &n, &query, &lwork, nullptr, &info);
-  lwork = static_cast<int>(query);
-  std::vector<double> work(static_cast<std::size_t>(std::max(lwork, 3 * n)));
-  lwork = static_cast<int>(work.size());
-  dgees_("V", "N", nullptr, &n, t.data(), &n, &sdim, wr.data(), wi.data(), u.data(), &n, work.data(), &lwork, nullptr,
-         &info);
-  if (info != 0) throw NumericError("lyap: the Schur decomposition of A did not converge");
+  const RealSchurForm schur = real_schur(a);
+  if (!schur.converged) throw NumericError("lyap: the Schur decomposition of A did not converge");
+  const Eigen::MatrixXd& t = schur.t;
+  const Eigen::MatrixXd& u = schur.u;
   Eigen::MatrixXd y = -(u.transpose() * q * u);
   const int isgn = 1;
+  int info = 0;
   double scale = 1.0;
   dtrsyl_("N", "T", &isgn, &n, &n, t.data(), &n, t.data(), &n, y.data(), &n, &scale, &info);
   if (info == 1) throw NumericError("lyap: the equation is singular (A has eigenvalues λi + λj = 0)");

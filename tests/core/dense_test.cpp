@@ -6,6 +6,8 @@
 #include <cmath>
 #include <complex>
 #include <ctl/core/dense.hpp>
+#include <ctl/core/error.hpp>
+#include <ctl/core/real_schur.hpp>
 
 namespace {
 
@@ -83,6 +85,28 @@ TEST(LuFactorization, EmptyMatricesAndRightHandSides) {
   const MatrixXd none = lu.solve(MatrixXd(3, 0));
   EXPECT_EQ(none.rows(), 3);
   EXPECT_EQ(none.cols(), 0);
+}
+
+TEST(LuFactorization, RectangularMatrixIsAnError) {
+  try {
+    ctl::LuFactorization<double> lu(sample(2, 3));
+    FAIL() << "no error";
+  } catch (const ctl::InputError& e) {
+    EXPECT_STREQ(e.what(), "lu: matrix must be square, not 2x3");
+  }
+}
+
+TEST(RealSchur, OrthogonalQuasiTriangularForm) {
+  const MatrixXd a = sample(6, 6);
+  const ctl::RealSchurForm f = ctl::real_schur(a);
+  ASSERT_TRUE(f.converged);
+  EXPECT_LT((f.u * f.t * f.u.transpose() - a).norm(), 1e-13 * a.norm());
+  EXPECT_LT((f.u.transpose() * f.u - MatrixXd::Identity(6, 6)).norm(), 1e-14);
+  for (int j = 0; j < 6; ++j)
+    for (int i = j + 2; i < 6; ++i) EXPECT_EQ(f.t(i, j), 0.0);
+  // No two consecutive subdiagonal entries: the diagonal blocks are 1 × 1 or 2 × 2.
+  for (int i = 1; i + 1 < 6; ++i) EXPECT_TRUE(f.t(i, i - 1) == 0.0 || f.t(i + 1, i) == 0.0);
+  EXPECT_EQ(ctl::real_schur(MatrixXd(0, 0)).t.size(), 0);
 }
 
 TEST(LeastSquares, OverdeterminedSatisfiesNormalEquations) {

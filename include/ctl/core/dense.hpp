@@ -18,6 +18,7 @@ class LuFactorization {
  public:
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
+  /// @throws InputError "lu: matrix must be square, not RxC"
   explicit LuFactorization(const Eigen::Ref<const Matrix>& a);
 
   Eigen::Index size() const { return lu_.rows(); }
